@@ -1,0 +1,231 @@
+//! Reading a hull offsets table.
+//!
+//! CSV with the header `x_m,z_m,half_breadth_m`: x from the aft perpendicular (forward
+//! positive), z above the baseline, half breadth ≥ 0. Rows are grouped by station
+//! (constant x) and sorted by z within each station; stations are in increasing x.
+//! Every rule is checked and a violation names the file, the line and the column.
+
+use std::path::Path;
+
+use crate::error::ConfigError;
+
+/// One point of a station polyline.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OffsetPoint {
+    /// Height above the baseline, m.
+    pub z_bl_m: f64,
+    /// Half breadth, m (≥ 0).
+    pub half_breadth_m: f64,
+}
+
+/// One station: its x from the AP and its polyline from the lowest point upward.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StationOffsets {
+    /// Distance from the aft perpendicular, forward positive, m.
+    pub x_ap_m: f64,
+    /// Points, strictly increasing in z (non-decreasing where a flat transom edge repeats z).
+    pub points: Vec<OffsetPoint>,
+}
+
+/// A whole offsets table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Offsets {
+    /// Stations in increasing x.
+    pub stations: Vec<StationOffsets>,
+}
+
+/// The limits on magnitudes that a ship's offsets may take, m. A ship hull larger than
+/// 1 km is surely a unit error.
+const MAX_ABS_COORD_M: f64 = 1000.0;
+
+fn bad(
+    path: &Path,
+    line: usize,
+    column: &str,
+    value: impl std::fmt::Display,
+    allowed: &str,
+) -> ConfigError {
+    ConfigError::BadData {
+        path: path.to_path_buf(),
+        line,
+        column: column.to_string(),
+        value: value.to_string(),
+        allowed: allowed.to_string(),
+    }
+}
+
+/// Read and check an offsets CSV file.
+///
+/// # Errors
+/// [`ConfigError::Io`] if the file cannot be read, [`ConfigError::BadData`] for a bad
+/// header, a non-numeric or non-finite value, a negative half breadth, stations out of
+/// order, z decreasing within a station, or fewer than 3 stations.
+pub fn read_offsets(path: &Path) -> Result<Offsets, ConfigError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    parse_offsets(&text, path)
+}
+
+/// Parse offsets from CSV text; `path` is used in error messages only.
+///
+/// # Errors
+/// As [`read_offsets`].
+pub fn parse_offsets(text: &str, path: &Path) -> Result<Offsets, ConfigError> {
+    let mut lines = text.lines().enumerate();
+    let header_ok = lines
+        .next()
+        .map(|(_, h)| {
+            let cols: Vec<&str> = h.split(',').map(str::trim).collect();
+            cols == ["x_m", "z_m", "half_breadth_m"]
+        })
+        .unwrap_or(false);
+    if !header_ok {
+        return Err(bad(
+            path,
+            1,
+            "header",
+            text.lines().next().unwrap_or(""),
+            "the header `x_m,z_m,half_breadth_m`",
+        ));
+    }
+    let columns = ["x_m", "z_m", "half_breadth_m"];
+    let mut stations: Vec<StationOffsets> = Vec::new();
+    for (index, raw) in lines {
+        let line = index + 1;
+        let raw = raw.trim();
+        if raw.is_empty() || raw.starts_with('#') {
+            continue;
+        }
+        let fields: Vec<&str> = raw.split(',').map(str::trim).collect();
+        if fields.len() != 3 {
+            return Err(bad(path, line, "row", raw, "three comma-separated numbers"));
+        }
+        let mut values = [0.0f64; 3];
+        for (k, (field, column)) in fields.iter().zip(columns).enumerate() {
+            let v: f64 = field
+                .parse()
+                .map_err(|_| bad(path, line, column, field, "a finite number"))?;
+            if !v.is_finite() {
+                return Err(bad(path, line, column, field, "a finite number"));
+            }
+            if v.abs() > MAX_ABS_COORD_M {
+                return Err(bad(
+                    path,
+                    line,
+                    column,
+                    field,
+                    "within ±1000 m (the offsets are in metres)",
+                ));
+            }
+            values[k] = v;
+        }
+        let [x, z, hb] = values;
+        if hb < 0.0 {
+            return Err(bad(path, line, "half_breadth_m", hb, "≥ 0"));
+        }
+        let point = OffsetPoint {
+            z_bl_m: z,
+            half_breadth_m: hb,
+        };
+        match stations.last_mut() {
+            Some(st) if x == st.x_ap_m => {
+                let last_z = st.points.last().map_or(f64::NEG_INFINITY, |p| p.z_bl_m);
+                if z < last_z {
+                    return Err(bad(
+                        path,
+                        line,
+                        "z_m",
+                        z,
+                        &format!("≥ {last_z} (z increases within station x = {x})"),
+                    ));
+                }
+                st.points.push(point);
+            }
+            Some(st) if x < st.x_ap_m => {
+                return Err(bad(
+                    path,
+                    line,
+                    "x_m",
+                    x,
+                    &format!("> {} (stations in increasing x)", st.x_ap_m),
+                ));
+            }
+            _ => stations.push(StationOffsets {
+                x_ap_m: x,
+                points: vec![point],
+            }),
+        }
+    }
+    if stations.len() < 3 {
+        return Err(bad(
+            path,
+            text.lines().count(),
+            "x_m",
+            stations.len(),
+            "at least 3 stations",
+        ));
+    }
+    if let Some(st) = stations.iter().find(|s| s.points.len() < 2) {
+        return Err(bad(
+            path,
+            text.lines().count(),
+            "z_m",
+            st.points.len(),
+            &format!("at least 2 points at station x = {}", st.x_ap_m),
+        ));
+    }
+    Ok(Offsets { stations })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<Offsets, ConfigError> {
+        parse_offsets(text, Path::new("hull.csv"))
+    }
+
+    const GOOD: &str = "x_m,z_m,half_breadth_m\n0,0,0\n0,5,4\n10,0,0\n10,5,5\n20,0,0\n20,5,3\n";
+
+    #[test]
+    fn reads_good_table() {
+        let o = parse(GOOD).unwrap();
+        assert_eq!(o.stations.len(), 3);
+        assert_eq!(o.stations[1].points.len(), 2);
+    }
+
+    #[test]
+    fn rejects_nan_with_line_and_column() {
+        let text = GOOD.replace("10,5,5", "10,5,NaN");
+        let e = parse(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "hull.csv: line 5, column `half_breadth_m` = NaN: must be a finite number"
+        );
+    }
+
+    #[test]
+    fn rejects_non_monotonic_station() {
+        let text = GOOD.replace("20,0,0", "5,0,0");
+        let e = parse(&text).unwrap_err().to_string();
+        assert!(e.contains("line 6, column `x_m` = 5"), "{e}");
+        assert!(e.contains("increasing x"), "{e}");
+    }
+
+    #[test]
+    fn rejects_z_decreasing_and_negative_breadth() {
+        let e = parse(&GOOD.replace("10,5,5", "10,-1,5")).unwrap_err().to_string();
+        assert!(e.contains("column `z_m`"), "{e}");
+        let e = parse(&GOOD.replace("10,5,5", "10,5,-2")).unwrap_err().to_string();
+        assert!(e.contains("`half_breadth_m` = -2: must be ≥ 0"), "{e}");
+    }
+
+    #[test]
+    fn rejects_bad_header_and_short_rows() {
+        assert!(parse("x,z,y\n").unwrap_err().to_string().contains("header"));
+        let e = parse(&GOOD.replace("10,5,5", "10,5")).unwrap_err().to_string();
+        assert!(e.contains("three comma-separated"), "{e}");
+    }
+}
