@@ -17,11 +17,25 @@
 #![deny(clippy::float_cmp)]
 #![cfg_attr(test, allow(clippy::unwrap_used, clippy::expect_used, clippy::float_cmp))]
 
+/// Configuration files: raw TOML, validated SI values.
+pub mod config;
+/// Controllers: steering gear and the standard manoeuvres.
+pub mod control;
+/// Equations of motion, RK4 and the time loop.
+pub mod dynamics;
 /// Error types, one per layer.
 pub mod error;
+/// Force models, each a body-frame 6-vector at the CG.
+pub mod forces;
 /// Frames, degrees of freedom and Euler kinematics.
 pub mod frames;
 /// Hull geometry, hydrostatics and mass properties.
 pub mod hull;
+/// Hydrodynamic coefficients (for now, the added-mass estimate).
+pub mod hydro;
+/// Small numerical helpers (interpolation, polynomials).
+pub mod interp;
+/// The assembled ship model.
+pub mod ship;
 /// Physical constants and unit conversions.
 pub mod units;

@@ -1,0 +1,96 @@
+//! Range checks that produce [`ConfigError::OutOfRange`] naming the file and the key.
+
+use std::path::{Path, PathBuf};
+
+use crate::error::ConfigError;
+
+/// Checks values of one file.
+#[derive(Clone, Debug)]
+pub struct Checker {
+    path: PathBuf,
+}
+
+impl Checker {
+    /// A checker for the file `path`.
+    #[must_use]
+    pub fn new(path: &Path) -> Self {
+        Self {
+            path: path.to_path_buf(),
+        }
+    }
+
+    /// The file.
+    #[must_use]
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// An out-of-range error for `key`.
+    #[must_use]
+    pub fn error(&self, key: &str, value: impl std::fmt::Display, allowed: &str) -> ConfigError {
+        ConfigError::out_of_range(&self.path, key, value, allowed)
+    }
+
+    /// `lo < value ≤ hi` (open below).
+    ///
+    /// # Errors
+    /// Out of range or not finite.
+    pub fn in_open_closed(&self, key: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<f64, ConfigError> {
+        if value.is_finite() && value > lo && value <= hi {
+            Ok(value)
+        } else {
+            Err(self.error(key, value, &format!("in ({lo}, {hi}] {unit}").trim_end().to_string()))
+        }
+    }
+
+    /// `lo ≤ value ≤ hi`.
+    ///
+    /// # Errors
+    /// Out of range or not finite.
+    pub fn in_closed(&self, key: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<f64, ConfigError> {
+        if value.is_finite() && value >= lo && value <= hi {
+            Ok(value)
+        } else {
+            Err(self.error(key, value, &format!("in [{lo}, {hi}] {unit}").trim_end().to_string()))
+        }
+    }
+
+    /// A table of (x, y) rows with x strictly increasing and every value finite.
+    ///
+    /// # Errors
+    /// Empty, non-finite or non-increasing.
+    pub fn increasing_table(&self, key: &str, rows: &[[f64; 2]]) -> Result<(Vec<f64>, Vec<f64>), ConfigError> {
+        if rows.is_empty() {
+            return Err(self.error(key, "[]", "a non-empty list of [x, y] rows"));
+        }
+        for (i, w) in rows.iter().enumerate() {
+            if !(w[0].is_finite() && w[1].is_finite()) {
+                return Err(self.error(&format!("{key}[{i}]"), format!("{w:?}"), "finite numbers"));
+            }
+            if i > 0 && w[0] <= rows[i - 1][0] {
+                return Err(self.error(
+                    &format!("{key}[{i}]"),
+                    format!("{w:?}"),
+                    "rows in strictly increasing first column",
+                ));
+            }
+        }
+        Ok((rows.iter().map(|r| r[0]).collect(), rows.iter().map(|r| r[1]).collect()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_file_key_and_range() {
+        let c = Checker::new(Path::new("ship.toml"));
+        let e = c.in_open_closed("hull.draught_m", -1.0, 0.0, 15.0, "m").unwrap_err();
+        assert_eq!(e.to_string(), "ship.toml: key `hull.draught_m` = -1: must be in (0, 15] m");
+        assert!(c.in_closed("a", 0.0, 0.0, 1.0, "").is_ok());
+        assert!(c.in_closed("a", f64::NAN, 0.0, 1.0, "").is_err());
+        let e = c.increasing_table("t", &[[0.1, 1.0], [0.1, 2.0]]).unwrap_err().to_string();
+        assert!(e.contains("key `t[1]`"), "{e}");
+    }
+}

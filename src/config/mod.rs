@@ -1,0 +1,11 @@
+//! Configuration: TOML files in, validated SI values out.
+//!
+//! Two stages: serde reads the file into `Raw*` types exactly as written (unknown keys
+//! are errors); `*Config::from_file` checks every value against its allowed range,
+//! converts knots and degrees to SI and resolves relative paths. Nothing downstream
+//! sees raw input.
+
+pub mod check;
+pub mod run;
+pub mod ship;
+pub mod toml_file;

@@ -1,0 +1,219 @@
+//! The run file of `rollrisk simulate`: which ship, how long, which manoeuvre.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use super::check::Checker;
+use super::ship::ShipConfig;
+use super::toml_file::read_toml;
+use crate::error::ConfigError;
+use crate::units::knots_to_m_s;
+
+/// `[manoeuvre]` as written.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawManoeuvre {
+    /// `"free"`, `"roll_decay"`, `"turning_circle"`, `"zigzag"` or `"course_keeping"`.
+    #[serde(rename = "type")]
+    pub kind: String,
+    /// Approach speed, knots (default 0 for free and roll_decay; required otherwise).
+    pub speed_kn: Option<f64>,
+    /// Initial heading, degrees from north (default 0).
+    pub heading_deg: Option<f64>,
+    /// Initial heel, degrees (roll_decay; default 10).
+    pub initial_roll_deg: Option<f64>,
+    /// Rudder angle, degrees (turning_circle default 35, zigzag default = zigzag_deg).
+    pub rudder_deg: Option<f64>,
+    /// `"starboard"` or `"port"`: direction of the turn or of the first zig-zag rudder.
+    pub side: Option<String>,
+    /// Time of the rudder execute, s (default 60).
+    pub execute_s: Option<f64>,
+    /// Heading change that triggers each zig-zag rudder reversal, degrees (default 10).
+    pub zigzag_deg: Option<f64>,
+    /// Autopilot heading gain, rudder degrees per degree of heading error (default 2).
+    pub autopilot_kp: Option<f64>,
+    /// Autopilot yaw-rate gain, rudder degrees per degree/s of yaw rate (default 20 s).
+    pub autopilot_kd_s: Option<f64>,
+}
+
+/// The run file as written.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRun {
+    /// Ship file, relative to the run file.
+    pub ship: PathBuf,
+    /// Simulated duration, s.
+    pub duration_s: f64,
+    /// Time step, s (default 0.05).
+    pub dt_s: Option<f64>,
+    /// Interval between output rows, s (default 0.5; rounded to a whole number of steps).
+    pub output_interval_s: Option<f64>,
+    /// Roll beyond which the run stops as a capsize, degrees (default 50).
+    pub capsize_roll_deg: Option<f64>,
+    /// The manoeuvre.
+    pub manoeuvre: RawManoeuvre,
+}
+
+/// Turn or first-rudder direction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    /// To starboard (positive rudder and yaw rate).
+    Starboard,
+    /// To port.
+    Port,
+}
+
+impl Side {
+    /// +1 for starboard, −1 for port.
+    #[must_use]
+    pub fn sign(self) -> f64 {
+        match self {
+            Side::Starboard => 1.0,
+            Side::Port => -1.0,
+        }
+    }
+}
+
+/// A manoeuvre, validated, SI.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Manoeuvre {
+    /// Released at rest; nothing acts but gravity and buoyancy (and damping).
+    Free,
+    /// Released heeled from a straight course.
+    RollDecay {
+        /// Initial heel, rad.
+        initial_roll_rad: f64,
+    },
+    /// Straight approach, then rudder to `rudder_rad` at `execute_s`.
+    TurningCircle {
+        /// Rudder angle, rad (positive magnitude; the side gives the sign).
+        rudder_rad: f64,
+        /// Turn direction.
+        side: Side,
+        /// Rudder execute, s.
+        execute_s: f64,
+    },
+    /// Zig-zag δ/ψ.
+    Zigzag {
+        /// Rudder angle, rad.
+        rudder_rad: f64,
+        /// Heading change for each reversal, rad.
+        heading_change_rad: f64,
+        /// First rudder direction.
+        side: Side,
+        /// First execute, s.
+        execute_s: f64,
+    },
+    /// PD autopilot holding the initial heading.
+    CourseKeeping {
+        /// Heading gain, rad of rudder per rad of heading error.
+        kp: f64,
+        /// Yaw-rate gain, rad of rudder per rad/s.
+        kd_s: f64,
+    },
+}
+
+/// The run, validated.
+#[derive(Clone, Debug)]
+pub struct RunConfig {
+    /// The run file.
+    pub path: PathBuf,
+    /// The ship.
+    pub ship: ShipConfig,
+    /// Duration, s.
+    pub duration_s: f64,
+    /// Step, s.
+    pub dt_s: f64,
+    /// Steps between output rows.
+    pub output_every_steps: u64,
+    /// Capsize limit, rad.
+    pub capsize_roll_rad: f64,
+    /// Approach speed, m/s.
+    pub speed_m_s: f64,
+    /// Initial heading, rad.
+    pub heading_rad: f64,
+    /// The manoeuvre.
+    pub manoeuvre: Manoeuvre,
+    /// Manoeuvre name as written.
+    pub manoeuvre_name: String,
+}
+
+/// The longest run accepted, s (one week): a longer one is a typo.
+const MAX_DURATION_S: f64 = 604_800.0;
+
+impl RunConfig {
+    /// Read and validate a run file and the ship file it names.
+    ///
+    /// # Errors
+    /// Any [`ConfigError`] of either file.
+    pub fn from_file(path: &Path) -> Result<Self, ConfigError> {
+        let raw: RawRun = read_toml(path)?;
+        let c = Checker::new(path);
+        let base = path.parent().unwrap_or_else(|| Path::new("."));
+        let ship_path = base.join(&raw.ship);
+        if !ship_path.is_file() {
+            return Err(c.error("ship", format!("\"{}\"", raw.ship.display()), "an existing ship file (path relative to the run file)"));
+        }
+        let ship = ShipConfig::from_file(&ship_path)?;
+        let duration_s = c.in_open_closed("duration_s", raw.duration_s, 0.0, MAX_DURATION_S, "s")?;
+        let dt_s = c.in_open_closed("dt_s", raw.dt_s.unwrap_or(0.05), 0.0, 1.0, "s")?;
+        let out = c.in_closed("output_interval_s", raw.output_interval_s.unwrap_or(0.5), dt_s, 3600.0, "s (at least dt_s)")?;
+        let output_every_steps = ((out / dt_s).round() as u64).max(1);
+        let capsize_roll_rad = c
+            .in_open_closed("capsize_roll_deg", raw.capsize_roll_deg.unwrap_or(50.0), 0.0, 90.0, "degrees")?
+            .to_radians();
+        let m = &raw.manoeuvre;
+        let key = |k: &str| format!("manoeuvre.{k}");
+        let side = match m.side.as_deref() {
+            None | Some("starboard") => Side::Starboard,
+            Some("port") => Side::Port,
+            Some(other) => return Err(c.error(&key("side"), format!("\"{other}\""), "\"starboard\" or \"port\"")),
+        };
+        let heading_rad = c.in_closed(&key("heading_deg"), m.heading_deg.unwrap_or(0.0), -360.0, 360.0, "degrees")?.to_radians();
+        let speed_default = match m.kind.as_str() {
+            "free" | "roll_decay" => Some(0.0),
+            _ => None,
+        };
+        let speed_kn = match m.speed_kn.or(speed_default) {
+            Some(s) => c.in_closed(&key("speed_kn"), s, 0.0, 40.0, "knots")?,
+            None => return Err(c.error(&key("speed_kn"), "missing", &format!("given for a {} manoeuvre, in [0, 40] knots", m.kind))),
+        };
+        let execute_s = c.in_closed(&key("execute_s"), m.execute_s.unwrap_or(60.0), 0.0, duration_s, "s (within the run)")?;
+        let max_rudder_deg = ship.rudder_max_rad.to_degrees();
+        let rudder = |default: f64| -> Result<f64, ConfigError> {
+            Ok(c.in_open_closed(&key("rudder_deg"), m.rudder_deg.unwrap_or(default), 0.0, max_rudder_deg, "degrees (the ship's rudder limit)")?
+                .to_radians())
+        };
+        let manoeuvre = match m.kind.as_str() {
+            "free" => Manoeuvre::Free,
+            "roll_decay" => Manoeuvre::RollDecay {
+                initial_roll_rad: c.in_closed(&key("initial_roll_deg"), m.initial_roll_deg.unwrap_or(10.0), -60.0, 60.0, "degrees")?.to_radians(),
+            },
+            "turning_circle" => Manoeuvre::TurningCircle { rudder_rad: rudder(35.0)?, side, execute_s },
+            "zigzag" => {
+                let zz = c.in_open_closed(&key("zigzag_deg"), m.zigzag_deg.unwrap_or(10.0), 0.0, 90.0, "degrees")?;
+                Manoeuvre::Zigzag { rudder_rad: rudder(zz)?, heading_change_rad: zz.to_radians(), side, execute_s }
+            }
+            "course_keeping" => Manoeuvre::CourseKeeping {
+                kp: c.in_closed(&key("autopilot_kp"), m.autopilot_kp.unwrap_or(2.0), 0.0, 100.0, "")?,
+                kd_s: c.in_closed(&key("autopilot_kd_s"), m.autopilot_kd_s.unwrap_or(20.0), 0.0, 1000.0, "s")?,
+            },
+            other => {
+                return Err(c.error(&key("type"), format!("\"{other}\""), "one of \"free\", \"roll_decay\", \"turning_circle\", \"zigzag\", \"course_keeping\""));
+            }
+        };
+        Ok(Self {
+            path: path.to_path_buf(),
+            ship,
+            duration_s,
+            dt_s,
+            output_every_steps,
+            capsize_roll_rad,
+            speed_m_s: knots_to_m_s(speed_kn),
+            heading_rad,
+            manoeuvre,
+            manoeuvre_name: m.kind.clone(),
+        })
+    }
+}

@@ -1,0 +1,420 @@
+//! The ship file: hull, mass, added mass, resistance, propellers, rudders, manoeuvring
+//! and damping. Positions are given as naval architects write them (x from the AP,
+//! z above the baseline, y to starboard); degrees only where the key says `_deg`.
+//! [`RawShip`] is what the TOML says; [`ShipConfig::from_file`] validates it and
+//! converts to SI. Every key is documented in the README.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use super::check::Checker;
+use super::toml_file::read_toml;
+use crate::error::ConfigError;
+
+/// `[hull]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawHull {
+    /// Offsets CSV, relative to the ship file.
+    pub offsets: PathBuf,
+    /// Length between perpendiculars, m.
+    pub lpp_m: f64,
+    /// Design draught (even keel), m.
+    pub draught_m: f64,
+    /// Height of the weather-tight closing deck above the baseline, m (default: top of
+    /// the offsets).
+    pub closed_at_m: Option<f64>,
+}
+
+/// `[mass]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawMass {
+    /// Displacement volume, m³ (default: the hull's volume at the design draught).
+    pub volume_m3: Option<f64>,
+    /// Longitudinal centre of gravity from the AP, m.
+    pub lcg_m: f64,
+    /// Vertical centre of gravity above the baseline, m.
+    pub kg_m: f64,
+    /// Natural roll period, s: fixes I_x + a₄₄ (give this or `kxx_m`).
+    pub roll_period_s: Option<f64>,
+    /// Roll radius of gyration (dry), m.
+    pub kxx_m: Option<f64>,
+    /// Pitch radius of gyration, m.
+    pub kyy_m: f64,
+    /// Yaw radius of gyration, m (default: `kyy_m`).
+    pub kzz_m: Option<f64>,
+}
+
+/// `[added_mass]`: constant added masses; missing entries are estimated.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawAddedMass {
+    /// a₁₁, kg.
+    pub a11_kg: Option<f64>,
+    /// a₂₂, kg.
+    pub a22_kg: Option<f64>,
+    /// a₃₃, kg.
+    pub a33_kg: Option<f64>,
+    /// a₄₄, kg·m².
+    pub a44_kg_m2: Option<f64>,
+    /// a₅₅, kg·m².
+    pub a55_kg_m2: Option<f64>,
+    /// a₆₆, kg·m².
+    pub a66_kg_m2: Option<f64>,
+    /// a₂₆ = a₆₂, kg·m.
+    pub a26_kg_m: Option<f64>,
+    /// a₂₄ = a₄₂, kg·m.
+    pub a24_kg_m: Option<f64>,
+    /// Fraction of the total roll inertia that is added mass, when a₄₄ is not given.
+    pub roll_added_fraction: Option<f64>,
+}
+
+/// `[resistance]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawResistance {
+    /// `"ittc57"` or `"ct_table"`.
+    pub method: String,
+    /// Form factor k (ittc57).
+    pub form_factor: Option<f64>,
+    /// Correlation allowance C_A (ittc57), default 0.
+    pub allowance: Option<f64>,
+    /// Residual coefficient table `[[Fn, C_R], …]` (ittc57).
+    pub residual: Option<Vec<[f64; 2]>>,
+    /// Total coefficient table `[[Fn, C_T], …]` (ct_table).
+    pub ct: Option<Vec<[f64; 2]>>,
+    /// Wetted surface, m² (default: from the hull at the design draught).
+    pub wetted_surface_m2: Option<f64>,
+}
+
+/// `[propellers]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawPropellers {
+    /// 1 (on the centreline) or 2 (at ±y_m).
+    pub count: u32,
+    /// Diameter, m.
+    pub diameter_m: f64,
+    /// K_T(J) polynomial coefficients c₀, c₁, …
+    pub kt: Vec<f64>,
+    /// Taylor wake fraction w.
+    pub wake_fraction: f64,
+    /// Thrust deduction t.
+    pub thrust_deduction: f64,
+    /// Propeller x from the AP, m.
+    pub x_ap_m: f64,
+    /// Lateral offset of each of twin propellers, m.
+    #[serde(default)]
+    pub y_m: f64,
+    /// Shaft height above the baseline, m.
+    pub z_bl_m: f64,
+}
+
+/// `[rudders]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRudders {
+    /// 1 or 2 (each behind a propeller when the counts match).
+    pub count: u32,
+    /// Lateral area of each rudder, m².
+    pub area_m2: f64,
+    /// Span of each rudder, m.
+    pub span_m: f64,
+    /// Rudder centre of pressure x from the AP, m.
+    pub x_ap_m: f64,
+    /// Lateral offset of each of twin rudders, m.
+    #[serde(default)]
+    pub y_m: f64,
+    /// Centre of pressure above the baseline, m.
+    pub z_bl_m: f64,
+    /// Largest rudder angle, degrees (default 35).
+    pub max_angle_deg: Option<f64>,
+    /// Steering-gear rate, degrees per second (default 2.3).
+    pub rate_deg_s: Option<f64>,
+    /// Steering resistance deduction t_R (default 0.3).
+    pub drag_deduction: Option<f64>,
+    /// Hull interaction factor a_H (default 0.2).
+    pub hull_interaction: Option<f64>,
+    /// x of the induced hull force from the AP, m (default 0.05 Lpp).
+    pub hull_force_x_ap_m: Option<f64>,
+    /// Flow straightening γ_R (default 0.5).
+    pub flow_straightening: Option<f64>,
+    /// Slipstream factor κ (default 0.5).
+    pub slipstream_kappa: Option<f64>,
+    /// Rudder-to-propeller wake ratio ε (default 1.0).
+    pub wake_ratio: Option<f64>,
+}
+
+/// `[manoeuvring]`.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawManoeuvring {
+    /// Y′ᵥ (default: Clarke et al. 1983).
+    pub yv: Option<f64>,
+    /// Y′ᵣ.
+    pub yr: Option<f64>,
+    /// N′ᵥ.
+    pub nv: Option<f64>,
+    /// N′ᵣ.
+    pub nr: Option<f64>,
+    /// Cross-flow drag coefficient (default 0.6).
+    pub cross_flow_cd: Option<f64>,
+    /// Height of the side force's line of action above the baseline, m (default T/2).
+    pub side_force_z_bl_m: Option<f64>,
+}
+
+/// `[damping]`.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawDamping {
+    /// Roll damping ratio ζ of the linear viscous term (default 0.05).
+    pub roll_zeta: Option<f64>,
+    /// Quadratic roll damping, N·m·s² (default 0).
+    pub roll_quadratic_n_m_s2: Option<f64>,
+    /// Linear heave damping ratio (default 0.2), a stand-in for radiation damping.
+    pub heave_zeta: Option<f64>,
+    /// Linear pitch damping ratio (default 0.2), a stand-in for radiation damping.
+    pub pitch_zeta: Option<f64>,
+}
+
+/// `[water]`.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawWater {
+    /// Density, kg/m³ (default 1025).
+    pub density_kg_m3: Option<f64>,
+    /// Kinematic viscosity, m²/s (default 1.18831e-6).
+    pub kinematic_viscosity_m2_s: Option<f64>,
+    /// Gravity, m/s² (default 9.81).
+    pub gravity_m_s2: Option<f64>,
+}
+
+/// The whole ship file as written.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawShip {
+    /// A name for reports.
+    pub name: String,
+    /// Hull.
+    pub hull: RawHull,
+    /// Mass properties.
+    pub mass: RawMass,
+    /// Added mass.
+    #[serde(default)]
+    pub added_mass: RawAddedMass,
+    /// Resistance.
+    pub resistance: RawResistance,
+    /// Propellers.
+    pub propellers: RawPropellers,
+    /// Rudders.
+    pub rudders: RawRudders,
+    /// Manoeuvring derivatives.
+    #[serde(default)]
+    pub manoeuvring: RawManoeuvring,
+    /// Damping.
+    #[serde(default)]
+    pub damping: RawDamping,
+    /// Water properties.
+    #[serde(default)]
+    pub water: RawWater,
+}
+
+/// Resistance as validated.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ResistanceConfig {
+    /// ITTC-57 with form factor, allowance and C_R(Fn).
+    Ittc57 {
+        /// k.
+        form_factor: f64,
+        /// C_A.
+        allowance: f64,
+        /// Fn.
+        froude: Vec<f64>,
+        /// C_R.
+        cr: Vec<f64>,
+    },
+    /// C_T(Fn).
+    CtTable {
+        /// Fn.
+        froude: Vec<f64>,
+        /// C_T.
+        ct: Vec<f64>,
+    },
+}
+
+/// The ship file, validated; SI units, radians; positions still from the AP and the
+/// baseline (the ship model converts them to body axes once).
+#[derive(Clone, Debug)]
+pub struct ShipConfig {
+    /// The ship file.
+    pub path: PathBuf,
+    /// As written.
+    pub raw: RawShip,
+    /// Absolute path of the offsets file.
+    pub offsets_path: PathBuf,
+    /// Weather-tight closing height, m above baseline (`None`: top of the offsets).
+    pub closed_at_m: Option<f64>,
+    /// Resistance curve.
+    pub resistance: ResistanceConfig,
+    /// Rudder limit, rad.
+    pub rudder_max_rad: f64,
+    /// Steering-gear rate, rad/s.
+    pub rudder_rate_rad_s: f64,
+    /// Water density, kg/m³.
+    pub rho_kg_m3: f64,
+    /// Kinematic viscosity, m²/s.
+    pub nu_m2_s: f64,
+    /// Gravity, m/s².
+    pub g_m_s2: f64,
+}
+
+impl ShipConfig {
+    /// Read and validate a ship file.
+    ///
+    /// # Errors
+    /// Any [`ConfigError`]: unreadable file, bad TOML, unknown key, value out of range.
+    pub fn from_file(path: &Path) -> Result<Self, ConfigError> {
+        let raw: RawShip = read_toml(path)?;
+        Self::validate(raw, path)
+    }
+
+    /// Validate a parsed ship file.
+    ///
+    /// # Errors
+    /// [`ConfigError::OutOfRange`] naming the key and the allowed range.
+    pub fn validate(raw: RawShip, path: &Path) -> Result<Self, ConfigError> {
+        let c = Checker::new(path);
+        let h = &raw.hull;
+        let lpp = c.in_open_closed("hull.lpp_m", h.lpp_m, 0.0, 500.0, "m")?;
+        if let Some(z) = h.closed_at_m {
+            c.in_open_closed("hull.closed_at_m", z, 0.0, 100.0, "m")?;
+        }
+        let top = h.closed_at_m.unwrap_or(100.0);
+        c.in_open_closed("hull.draught_m", h.draught_m, 0.0, top, "m (below the closing height)")?;
+        let m = &raw.mass;
+        if let Some(v) = m.volume_m3 {
+            c.in_open_closed("mass.volume_m3", v, 0.0, 1.0e7, "m³")?;
+        }
+        c.in_closed("mass.lcg_m", m.lcg_m, -0.5 * lpp, 1.5 * lpp, "m from the AP")?;
+        c.in_open_closed("mass.kg_m", m.kg_m, 0.0, top, "m above the baseline, below the closing height")?;
+        match (m.roll_period_s, m.kxx_m) {
+            (Some(t), None) => {
+                c.in_open_closed("mass.roll_period_s", t, 0.0, 200.0, "s")?;
+            }
+            (None, Some(k)) => {
+                c.in_open_closed("mass.kxx_m", k, 0.0, lpp, "m")?;
+            }
+            (Some(t), Some(_)) => {
+                return Err(c.error("mass.roll_period_s", t, "given alone: give roll_period_s or kxx_m, not both"));
+            }
+            (None, None) => {
+                return Err(c.error("mass.roll_period_s", "missing", "given: give roll_period_s or kxx_m"));
+            }
+        }
+        c.in_open_closed("mass.kyy_m", m.kyy_m, 0.0, lpp, "m")?;
+        if let Some(k) = m.kzz_m {
+            c.in_open_closed("mass.kzz_m", k, 0.0, lpp, "m")?;
+        }
+        let a = &raw.added_mass;
+        for (key, v) in [
+            ("added_mass.a11_kg", a.a11_kg),
+            ("added_mass.a22_kg", a.a22_kg),
+            ("added_mass.a33_kg", a.a33_kg),
+            ("added_mass.a44_kg_m2", a.a44_kg_m2),
+            ("added_mass.a55_kg_m2", a.a55_kg_m2),
+            ("added_mass.a66_kg_m2", a.a66_kg_m2),
+        ] {
+            if let Some(v) = v {
+                c.in_closed(key, v, 0.0, 1.0e16, "(≥ 0)")?;
+            }
+        }
+        if let Some(f) = a.roll_added_fraction {
+            c.in_closed("added_mass.roll_added_fraction", f, 0.0, 0.9, "")?;
+        }
+        let r = &raw.resistance;
+        let resistance = match r.method.as_str() {
+            "ittc57" => {
+                let rows = r.residual.as_deref().unwrap_or(&[]);
+                let (froude, cr) = c.increasing_table("resistance.residual", rows)?;
+                let form_factor = c.in_closed("resistance.form_factor", r.form_factor.unwrap_or(0.0), 0.0, 2.0, "")?;
+                let allowance = c.in_closed("resistance.allowance", r.allowance.unwrap_or(0.0), -0.01, 0.01, "")?;
+                ResistanceConfig::Ittc57 { form_factor, allowance, froude, cr }
+            }
+            "ct_table" => {
+                let rows = r.ct.as_deref().unwrap_or(&[]);
+                let (froude, ct) = c.increasing_table("resistance.ct", rows)?;
+                ResistanceConfig::CtTable { froude, ct }
+            }
+            other => return Err(c.error("resistance.method", format!("\"{other}\""), "\"ittc57\" or \"ct_table\"")),
+        };
+        if let Some(s) = r.wetted_surface_m2 {
+            c.in_open_closed("resistance.wetted_surface_m2", s, 0.0, 1.0e6, "m²")?;
+        }
+        let p = &raw.propellers;
+        if !(1..=2).contains(&p.count) {
+            return Err(c.error("propellers.count", p.count, "1 or 2"));
+        }
+        c.in_open_closed("propellers.diameter_m", p.diameter_m, 0.0, 20.0, "m")?;
+        if p.kt.is_empty() || p.kt.iter().any(|k| !k.is_finite()) {
+            return Err(c.error("propellers.kt", format!("{:?}", p.kt), "a non-empty list of finite coefficients"));
+        }
+        c.in_closed("propellers.wake_fraction", p.wake_fraction, 0.0, 0.8, "")?;
+        c.in_closed("propellers.thrust_deduction", p.thrust_deduction, 0.0, 0.8, "")?;
+        let rd = &raw.rudders;
+        if !(1..=2).contains(&rd.count) {
+            return Err(c.error("rudders.count", rd.count, "1 or 2"));
+        }
+        c.in_open_closed("rudders.area_m2", rd.area_m2, 0.0, 500.0, "m²")?;
+        c.in_open_closed("rudders.span_m", rd.span_m, 0.0, 50.0, "m")?;
+        let max_deg = c.in_open_closed("rudders.max_angle_deg", rd.max_angle_deg.unwrap_or(35.0), 0.0, 90.0, "degrees")?;
+        let rate_deg = c.in_open_closed("rudders.rate_deg_s", rd.rate_deg_s.unwrap_or(2.3), 0.0, 90.0, "degrees per second")?;
+        for (key, v, hi) in [
+            ("rudders.drag_deduction", rd.drag_deduction, 1.0),
+            ("rudders.hull_interaction", rd.hull_interaction, 2.0),
+            ("rudders.flow_straightening", rd.flow_straightening, 2.0),
+            ("rudders.slipstream_kappa", rd.slipstream_kappa, 2.0),
+            ("rudders.wake_ratio", rd.wake_ratio, 3.0),
+        ] {
+            if let Some(v) = v {
+                c.in_closed(key, v, 0.0, hi, "")?;
+            }
+        }
+        let mv = &raw.manoeuvring;
+        if let Some(cd) = mv.cross_flow_cd {
+            c.in_closed("manoeuvring.cross_flow_cd", cd, 0.0, 5.0, "")?;
+        }
+        let d = &raw.damping;
+        for (key, v) in [
+            ("damping.roll_zeta", d.roll_zeta),
+            ("damping.heave_zeta", d.heave_zeta),
+            ("damping.pitch_zeta", d.pitch_zeta),
+        ] {
+            if let Some(v) = v {
+                c.in_closed(key, v, 0.0, 2.0, "(fraction of critical)")?;
+            }
+        }
+        if let Some(q) = d.roll_quadratic_n_m_s2 {
+            c.in_closed("damping.roll_quadratic_n_m_s2", q, 0.0, 1.0e15, "N·m·s²")?;
+        }
+        let w = &raw.water;
+        let rho_kg_m3 = c.in_closed("water.density_kg_m3", w.density_kg_m3.unwrap_or(crate::units::RHO_SEA_KG_M3), 900.0, 1100.0, "kg/m³")?;
+        let nu_m2_s = c.in_open_closed("water.kinematic_viscosity_m2_s", w.kinematic_viscosity_m2_s.unwrap_or(crate::units::NU_SEA_M2_S), 0.0, 1e-4, "m²/s")?;
+        let g_m_s2 = c.in_closed("water.gravity_m_s2", w.gravity_m_s2.unwrap_or(crate::units::G_M_S2), 9.7, 9.9, "m/s²")?;
+        let base = path.parent().unwrap_or_else(|| Path::new("."));
+        let offsets_path = base.join(&h.offsets);
+        Ok(Self {
+            path: path.to_path_buf(),
+            offsets_path,
+            closed_at_m: h.closed_at_m,
+            resistance,
+            rudder_max_rad: max_deg.to_radians(),
+            rudder_rate_rad_s: rate_deg.to_radians(),
+            rho_kg_m3,
+            nu_m2_s,
+            g_m_s2,
+            raw,
+        })
+    }
+}

@@ -1,0 +1,104 @@
+//! The time loop: RK4 over the rigid-body equations with a controller and an observer.
+//!
+//! The actuators (rudder angle, propeller rate) are set by the controller once per step
+//! and held over the four RK4 stages. Nothing is allocated inside the loop; the
+//! observer decides what to keep. A run ends early, cleanly, when the roll exceeds the
+//! capsize limit or the state stops being finite.
+
+use crate::dynamics::mass_matrix::MassMatrix;
+use crate::dynamics::rk4::Rk4;
+use crate::dynamics::state::State;
+use crate::forces::{Actuators, ForceModel};
+
+/// Sets the actuators from the time and the state at the start of a step.
+pub trait Controller {
+    /// Actuators to hold over the step starting at `t_s`, of length `dt_s`.
+    fn actuators(&mut self, t_s: f64, dt_s: f64, state: &State) -> Actuators;
+}
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RunEnd {
+    /// Reached the requested duration.
+    Completed,
+    /// |φ| exceeded the capsize limit at `t_s`.
+    Capsized {
+        /// Time of the capsize, s.
+        t_s: f64,
+    },
+    /// The state became non-finite at `t_s`.
+    Diverged {
+        /// Time of the divergence, s.
+        t_s: f64,
+    },
+}
+
+/// A rigid ship with its force model, ready to integrate.
+#[derive(Clone, Debug)]
+pub struct Simulator<F> {
+    /// The constant mass matrix, factored.
+    pub mass: MassMatrix,
+    /// The force model.
+    pub forces: F,
+    /// The integrator.
+    pub rk4: Rk4,
+    /// Roll beyond which the run is called a capsize, rad.
+    pub capsize_roll_rad: f64,
+}
+
+impl<F: ForceModel> Simulator<F> {
+    /// State derivative: (J(η) ν, M⁻¹ (τ − C(ν) ν)).
+    #[must_use]
+    pub fn rate(&self, state: &State, actuators: &Actuators, t_s: f64) -> State {
+        let tau = self.forces.evaluate(state, actuators, t_s).to_vector()
+            + self.mass.coriolis_force(&state.nu);
+        State {
+            eta: state.eta_rate(),
+            nu: self.mass.inverse * tau,
+        }
+    }
+
+    /// One RK4 step.
+    #[must_use]
+    pub fn step(&self, state: &State, actuators: &Actuators, t_s: f64) -> State {
+        self.rk4
+            .step(state, t_s, |s, t| self.rate(s, actuators, t))
+    }
+
+    /// Integrate from `initial` for `duration_s`. The controller is asked once per step;
+    /// the observer sees the state at t = 0 and after every step, with the actuators
+    /// that were held over the step just taken (at t = 0, those of the first step).
+    pub fn run<C, O>(
+        &self,
+        initial: State,
+        duration_s: f64,
+        controller: &mut C,
+        mut observer: O,
+    ) -> RunEnd
+    where
+        C: Controller,
+        O: FnMut(f64, &State, &Actuators),
+    {
+        let dt = self.rk4.dt_s();
+        let steps = (duration_s / dt).round() as u64;
+        let mut state = initial;
+        let mut actuators = controller.actuators(0.0, dt, &state);
+        observer(0.0, &state, &actuators);
+        for k in 0..steps {
+            let t = k as f64 * dt;
+            if k > 0 {
+                actuators = controller.actuators(t, dt, &state);
+            }
+            state = self.step(&state, &actuators, t);
+            let t_next = (k + 1) as f64 * dt;
+            if !state.is_finite() {
+                return RunEnd::Diverged { t_s: t_next };
+            }
+            observer(t_next, &state, &actuators);
+            if state.roll_rad().abs() > self.capsize_roll_rad {
+                return RunEnd::Capsized { t_s: t_next };
+            }
+        }
+        RunEnd::Completed
+    }
+}

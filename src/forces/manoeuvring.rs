@@ -1,0 +1,182 @@
+//! Manoeuvring hull forces in sway and yaw, and the heel moment they cause.
+//!
+//! Linear part from non-dimensional derivatives (Clarke et al. 1983 normalisation,
+//! U = √(u² + v²)): Y = ½ρL²U Y′ᵥ v + ½ρL³U Y′ᵣ r, N = ½ρL³U N′ᵥ v + ½ρL⁴U N′ᵣ r.
+//! The derivatives are total captive-test values, which already contain the parts that
+//! the equations of motion produce through the added-mass Coriolis matrix C_A(ν)
+//! (−a₁₁ u r in sway, the Munk moment (a₁₁ − a₂₂) u v and −a₂₆ u r in yaw); those parts
+//! are subtracted here so that the sum is the measured derivative and nothing is
+//! counted twice (Fossen 2011, §6.4).
+//!
+//! Non-linear part: cross-flow drag on strips along the hull,
+//! Y_cf = −½ρ Σ wᵢ Tᵢ C_D |v + xᵢ r| (v + xᵢ r), N_cf = −½ρ Σ wᵢ Tᵢ C_D |v + xᵢ r| (v + xᵢ r) xᵢ,
+//! which dominates at large drift and in the steady turn.
+//! Heel: the side force acts at body depth z_H below the CG, K = −z_H Y.
+//!
+//! When the derivatives are not given, Clarke's regression on the main dimensions:
+//! Y′ᵥ = −π(T/L)²(1 + 0.40 C_B B/T), Y′ᵣ = −π(T/L)²(−0.5 + 2.2 B/L − 0.080 B/T),
+//! N′ᵥ = −π(T/L)²(0.5 + 2.4 T/L), N′ᵣ = −π(T/L)²(0.25 + 0.039 B/T − 0.56 B/L).
+//!
+//! ## References
+//! - D. Clarke, P. Gedling, G. Hine, "The application of manoeuvring criteria in hull
+//!   design using linear theory", Trans. RINA 125 (1983) 45–68.
+//! - T. I. Fossen, *Handbook of Marine Craft Hydrodynamics and Motion Control*, 2011,
+//!   §6.4 (C_A and the Munk moment), §7.1 (cross-flow drag).
+
+use nalgebra::Vector6;
+
+use super::Force6;
+
+/// Non-dimensional linear manoeuvring derivatives (Clarke normalisation).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct LinearDerivatives {
+    /// Y′ᵥ = Yᵥ / (½ρL²U).
+    pub yv: f64,
+    /// Y′ᵣ = Yᵣ / (½ρL³U).
+    pub yr: f64,
+    /// N′ᵥ = Nᵥ / (½ρL³U).
+    pub nv: f64,
+    /// N′ᵣ = Nᵣ / (½ρL⁴U).
+    pub nr: f64,
+}
+
+impl LinearDerivatives {
+    /// Clarke et al. (1983) regression from L, B, T and C_B.
+    #[must_use]
+    pub fn clarke(lpp_m: f64, beam_m: f64, draught_m: f64, block_coefficient: f64) -> Self {
+        let (l, b, t, cb) = (lpp_m, beam_m, draught_m, block_coefficient);
+        let k = std::f64::consts::PI * (t / l).powi(2);
+        Self {
+            yv: -k * (1.0 + 0.40 * cb * b / t),
+            yr: -k * (-0.5 + 2.2 * b / l - 0.080 * b / t),
+            nv: -k * (0.5 + 2.4 * t / l),
+            nr: -k * (0.25 + 0.039 * b / t - 0.56 * b / l),
+        }
+    }
+}
+
+/// One strip of the hull for the cross-flow drag.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CrossFlowStrip {
+    /// Body x, m.
+    pub x_m: f64,
+    /// Length (integration weight), m.
+    pub length_m: f64,
+    /// Local draught, m.
+    pub draught_m: f64,
+}
+
+/// Sway and yaw hull forces with the heel moment.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ManoeuvringHull {
+    /// Total linear derivatives.
+    pub derivatives: LinearDerivatives,
+    /// Length between perpendiculars, m.
+    pub lpp_m: f64,
+    /// Water density, kg/m³.
+    pub rho_kg_m3: f64,
+    /// Cross-flow drag coefficient C_D of the sections.
+    pub cross_flow_cd: f64,
+    /// Strips for the cross-flow drag.
+    pub strips: Vec<CrossFlowStrip>,
+    /// Body z of the side force's line of action (positive below the CG), m.
+    pub side_force_z_m: f64,
+    /// Surge added mass a₁₁, kg (for the C_A correction).
+    pub a11_kg: f64,
+    /// Sway added mass a₂₂, kg.
+    pub a22_kg: f64,
+    /// Sway–yaw added mass a₂₆ = a₆₂, kg·m.
+    pub a26_kg_m: f64,
+}
+
+impl ManoeuvringHull {
+    /// Hull force at body velocities ν.
+    #[must_use]
+    pub fn force(&self, nu: &Vector6<f64>) -> Force6 {
+        let (u, v, r) = (nu[0], nu[1], nu[5]);
+        let speed = u.hypot(v);
+        let l = self.lpp_m;
+        let half_rho = 0.5 * self.rho_kg_m3;
+        let d = &self.derivatives;
+        // Linear derivatives minus what C_A(ν) already supplies (see module docs).
+        let yv = half_rho * l * l * speed * d.yv;
+        let yr = half_rho * l.powi(3) * speed * d.yr + self.a11_kg * u;
+        let nv = half_rho * l.powi(3) * speed * d.nv + (self.a22_kg - self.a11_kg) * u;
+        let nr = half_rho * l.powi(4) * speed * d.nr + self.a26_kg_m * u;
+        let mut y = yv * v + yr * r;
+        let mut n = nv * v + nr * r;
+        let mut y_cf = 0.0;
+        let mut n_cf = 0.0;
+        for s in &self.strips {
+            let vl = v + s.x_m * r;
+            let f = s.length_m * s.draught_m * vl.abs() * vl;
+            y_cf += f;
+            n_cf += f * s.x_m;
+        }
+        let k_cf = half_rho * self.cross_flow_cd;
+        y -= k_cf * y_cf;
+        n -= k_cf * n_cf;
+        let mut out = Force6::ZERO;
+        out.force_n.y = y;
+        out.moment_n_m.z = n;
+        out.moment_n_m.x = -self.side_force_z_m * y;
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::mass_matrix::added_mass_coriolis_force;
+    use approx::assert_relative_eq;
+    use nalgebra::{Matrix6, Vector6};
+
+    #[test]
+    fn val_clarke_regression_by_hand() {
+        // L 158, B 25, T 6.1, CB 0.571: π(T/L)² = 4.6826e-3.
+        let d = LinearDerivatives::clarke(158.0, 25.0, 6.1, 0.571);
+        let k = std::f64::consts::PI * (6.1f64 / 158.0).powi(2);
+        assert_relative_eq!(d.yv, -k * (1.0 + 0.4 * 0.571 * 25.0 / 6.1), max_relative = 1e-12);
+        assert_relative_eq!(k, 4.6826e-3, max_relative = 1e-4);
+        assert!(d.yv < 0.0 && d.nv < 0.0 && d.nr < 0.0);
+    }
+
+    #[test]
+    fn inv_ca_correction_restores_total_linear_derivatives() {
+        // Hull force + added-mass Coriolis force, linearised about straight motion at u,
+        // must equal the total derivatives: differentiate numerically in v and r.
+        let (a11, a22, a26) = (8.0e5, 1.2e7, -3.0e7);
+        let mut a = Matrix6::zeros();
+        a[(0, 0)] = a11;
+        a[(1, 1)] = a22;
+        a[(1, 5)] = a26;
+        a[(5, 1)] = a26;
+        a[(2, 2)] = 1.0e7;
+        a[(3, 3)] = 3.0e8;
+        a[(4, 4)] = 1.0e10;
+        a[(5, 5)] = 1.6e10;
+        let hull = ManoeuvringHull {
+            derivatives: LinearDerivatives::clarke(158.0, 25.0, 6.1, 0.571),
+            lpp_m: 158.0,
+            rho_kg_m3: 1025.0,
+            cross_flow_cd: 0.0,
+            strips: vec![],
+            side_force_z_m: 7.0,
+            a11_kg: a11,
+            a22_kg: a22,
+            a26_kg_m: a26,
+        };
+        let u = 8.0;
+        let total = |nu: Vector6<f64>| hull.force(&nu).to_vector() + added_mass_coriolis_force(&a, &nu);
+        let h = 1e-5;
+        let dv = (total(Vector6::new(u, h, 0., 0., 0., 0.)) - total(Vector6::new(u, -h, 0., 0., 0., 0.))) / (2.0 * h);
+        let dr = (total(Vector6::new(u, 0., 0., 0., 0., h)) - total(Vector6::new(u, 0., 0., 0., 0., -h))) / (2.0 * h);
+        let q = 0.5 * 1025.0 * u;
+        let d = hull.derivatives;
+        let l: f64 = 158.0;
+        assert_relative_eq!(dv[1], q * l * l * d.yv, max_relative = 1e-6);
+        assert_relative_eq!(dr[1], q * l.powi(3) * d.yr, max_relative = 1e-6);
+        assert_relative_eq!(dv[5], q * l.powi(3) * d.nv, max_relative = 1e-6);
+        assert_relative_eq!(dr[5], q * l.powi(4) * d.nr, max_relative = 1e-6);
+    }
+}

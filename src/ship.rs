@@ -1,0 +1,438 @@
+//! The ship model assembled from a validated ship file: hull, mass properties, the
+//! constant mass matrix and the calm-water force model, all in body axes at the CG.
+//!
+//! Conversions done here, once: x_body = x_AP − LCG, y_body = y, z_body = KG − z_BL.
+
+use nalgebra::{Matrix3, Matrix6, Vector3};
+
+use crate::config::ship::{ResistanceConfig, ShipConfig};
+use crate::dynamics::mass_matrix::MassMatrix;
+use crate::dynamics::state::State;
+use crate::error::{ConfigError, HydrostaticsError, SimError};
+use crate::forces::calm_water::CalmWaterForces;
+use crate::forces::hydrostatic::HydrostaticForce;
+use crate::forces::manoeuvring::{CrossFlowStrip, LinearDerivatives, ManoeuvringHull};
+use crate::forces::propeller::Propeller;
+use crate::forces::resistance::{Resistance, ResistanceCurve};
+use crate::forces::roll_damping::Damping;
+use crate::forces::rudder::Rudder;
+use crate::forces::{Actuators, ForceModel};
+use crate::hull::Hull;
+use crate::hull::hydrostatics::{FloatingPosition, FormCoefficients, Hydrostatics};
+use crate::hull::offsets::read_offsets;
+use crate::hydro::estimate::{MainParticulars, ROLL_ADDED_FRACTION, estimate_added_mass};
+
+/// The calm-water floating position of the CG found from the force model itself.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Equilibrium {
+    /// Earth Z of the CG (down positive; negative when G is above the water), m.
+    pub z_g_m: f64,
+    /// Trim angle (pitch, bow up positive), rad.
+    pub pitch_rad: f64,
+}
+
+/// A ship ready to simulate.
+#[derive(Clone, Debug)]
+pub struct Ship {
+    /// Name.
+    pub name: String,
+    /// Hull geometry.
+    pub hull: Hull,
+    /// Length between perpendiculars, m.
+    pub lpp_m: f64,
+    /// Design draught, m.
+    pub draught_m: f64,
+    /// Waterline beam at the design draught, m.
+    pub beam_m: f64,
+    /// Block coefficient at the design draught.
+    pub block_coefficient: f64,
+    /// Displacement volume, m³.
+    pub volume_m3: f64,
+    /// Mass, kg.
+    pub mass_kg: f64,
+    /// LCG from the AP, m.
+    pub lcg_m: f64,
+    /// KG above the baseline, m.
+    pub kg_m: f64,
+    /// Upright hydrostatics at the design draught.
+    pub design_hydrostatics: Hydrostatics,
+    /// Transverse metacentric height from the force model at equilibrium, m.
+    pub gm_t_m: f64,
+    /// Total roll inertia I_x + a₄₄, kg·m².
+    pub roll_inertia_total_kg_m2: f64,
+    /// Natural roll period 2π √((I_x + a₄₄)/(ρ g ∇ GM)), s (NaN when GM ≤ 0).
+    pub roll_period_s: f64,
+    /// Mass matrix M_RB + A.
+    pub mass_matrix: MassMatrix,
+    /// Calm-water forces.
+    pub forces: CalmWaterForces,
+    /// Floating position at rest.
+    pub equilibrium: Equilibrium,
+    /// Rudder limit, rad.
+    pub rudder_max_rad: f64,
+    /// Steering-gear rate, rad/s.
+    pub rudder_rate_rad_s: f64,
+    /// Warnings for the user (each states the rule and the fix).
+    pub warnings: Vec<String>,
+}
+
+/// Body-frame position of a point given from the AP, to starboard and above the baseline.
+fn body_point(x_ap_m: f64, y_m: f64, z_bl_m: f64, lcg_m: f64, kg_m: f64) -> Vector3<f64> {
+    Vector3::new(x_ap_m - lcg_m, y_m, kg_m - z_bl_m)
+}
+
+/// Half breadth of a section at height `z_bl_m` (linear in the polyline), m.
+fn half_breadth_at(polyline: &[[f64; 2]], z_bl_m: f64) -> f64 {
+    let mut last = 0.0;
+    for w in polyline.windows(2) {
+        let ([z0, y0], [z1, y1]) = (w[0], w[1]);
+        if z_bl_m >= z0 && z_bl_m <= z1 {
+            return if z1 > z0 { y0 + (y1 - y0) * (z_bl_m - z0) / (z1 - z0) } else { y1 };
+        }
+        last = y1;
+    }
+    if polyline.first().is_some_and(|p| z_bl_m < p[0]) { 0.0 } else { last }
+}
+
+fn hydro_err(path: &std::path::Path, key: &str, e: HydrostaticsError) -> ConfigError {
+    ConfigError::out_of_range(path, key, "as given", &format!("a floating condition of the hull ({e})"))
+}
+
+impl Ship {
+    /// Assemble the ship.
+    ///
+    /// # Errors
+    /// [`ConfigError`] for an unreadable or bad offsets file, or values that leave the
+    /// hull without a floating position.
+    pub fn from_config(cfg: &ShipConfig) -> Result<Ship, ConfigError> {
+        let raw = &cfg.raw;
+        let path = cfg.path.as_path();
+        let offsets = read_offsets(&cfg.offsets_path).map_err(|e| match e {
+            ConfigError::Io { source, .. } => ConfigError::out_of_range(
+                path,
+                "hull.offsets",
+                format!("\"{}\"", raw.hull.offsets.display()),
+                &format!("a readable offsets CSV relative to the ship file ({source})"),
+            ),
+            other => other,
+        })?;
+        let top = offsets
+            .stations
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.z_bl_m))
+            .fold(f64::NEG_INFINITY, f64::max);
+        let closed_at_m = cfg.closed_at_m.unwrap_or(top);
+        let hull = Hull::from_offsets(&offsets, closed_at_m, path)?;
+        let (rho, g) = (cfg.rho_kg_m3, cfg.g_m_s2);
+        let lpp = raw.hull.lpp_m;
+        let draught = raw.hull.draught_m;
+        if draught >= closed_at_m {
+            return Err(ConfigError::out_of_range(path, "hull.draught_m", draught, &format!("below the closing height {closed_at_m} m")));
+        }
+        let design = Hydrostatics::compute(&hull, &FloatingPosition::upright(draught, 0.5 * lpp))
+            .map_err(|e| hydro_err(path, "hull.draught_m", e))?;
+        let form = FormCoefficients::upright(&hull, draught, lpp).map_err(|e| hydro_err(path, "hull.draught_m", e))?;
+        let volume = raw.mass.volume_m3.unwrap_or(design.volume_m3);
+        let mass = rho * volume;
+        let (lcg, kg) = (raw.mass.lcg_m, raw.mass.kg_m);
+        let mut warnings = Vec::new();
+
+        let hydrostatic = HydrostaticForce::new(&hull, lcg, kg, mass, rho, g);
+        let equilibrium = find_equilibrium(&hydrostatic, draught - kg).map_err(|e| hydro_err(path, "mass.volume_m3", e))?;
+        let gm = metacentric_height(&hydrostatic, &equilibrium, rho * g * volume);
+        if gm <= 0.0 {
+            warnings.push(format!(
+                "warning: {}: key `mass.kg_m` = {kg}: gives GM = {gm:.3} m ≤ 0, the upright ship is unstable; the allowed range for a stable ship is kg_m < {:.3} m (KM)",
+                path.display(),
+                kg + gm
+            ));
+        }
+
+        // Mass properties.
+        let beam = form.breadth_m;
+        let particulars = MainParticulars { lpp_m: lpp, beam_m: beam, draught_m: draught, block_coefficient: form.cb, volume_m3: volume };
+        let strips: Vec<(f64, f64, f64)> = hull
+            .sections
+            .iter()
+            .map(|s| (s.x_ap_m - lcg, 2.0 * half_breadth_at(&s.half_breadths, draught), s.weight_m))
+            .collect();
+        let est = estimate_added_mass(&particulars, &strips, rho);
+        let am = &raw.added_mass;
+        let fraction = am.roll_added_fraction.unwrap_or(ROLL_ADDED_FRACTION);
+        let (ix, a44) = match (raw.mass.roll_period_s, raw.mass.kxx_m, am.a44_kg_m2) {
+            (Some(t), _, a44) if gm > 0.0 => {
+                let total = rho * g * volume * gm * (t / std::f64::consts::TAU).powi(2);
+                let a44 = a44.unwrap_or(fraction * total);
+                if a44 >= total {
+                    return Err(ConfigError::out_of_range(path, "added_mass.a44_kg_m2", a44, &format!("below the total roll inertia {total:.4e} kg·m² implied by mass.roll_period_s")));
+                }
+                (total - a44, a44)
+            }
+            (Some(_), _, a44) => {
+                let kxx = 0.40 * beam;
+                warnings.push(format!(
+                    "warning: {}: key `mass.roll_period_s`: cannot fix the roll inertia with GM ≤ 0; using kxx = 0.40 B = {kxx:.2} m instead (give mass.kxx_m to choose)",
+                    path.display()
+                ));
+                let ix = mass * kxx * kxx;
+                (ix, a44.unwrap_or(fraction / (1.0 - fraction) * ix))
+            }
+            (None, Some(kxx), a44) => {
+                let ix = mass * kxx * kxx;
+                (ix, a44.unwrap_or(fraction / (1.0 - fraction) * ix))
+            }
+            (None, None, _) => {
+                return Err(ConfigError::out_of_range(path, "mass.roll_period_s", "missing", "given (or mass.kxx_m)"));
+            }
+        };
+        let kyy = raw.mass.kyy_m;
+        let kzz = raw.mass.kzz_m.unwrap_or(kyy);
+        let inertia = Matrix3::from_diagonal(&Vector3::new(ix, mass * kyy * kyy, mass * kzz * kzz));
+        let mut added = Matrix6::zeros();
+        added[(0, 0)] = am.a11_kg.unwrap_or(est.a11_kg);
+        added[(1, 1)] = am.a22_kg.unwrap_or(est.a22_kg);
+        added[(2, 2)] = am.a33_kg.unwrap_or(est.a33_kg);
+        added[(3, 3)] = a44;
+        added[(4, 4)] = am.a55_kg_m2.unwrap_or(est.a55_kg_m2);
+        added[(5, 5)] = am.a66_kg_m2.unwrap_or(est.a66_kg_m2);
+        let a26 = am.a26_kg_m.unwrap_or(est.a26_kg_m);
+        added[(1, 5)] = a26;
+        added[(5, 1)] = a26;
+        let a24 = am.a24_kg_m.unwrap_or(0.0);
+        added[(1, 3)] = a24;
+        added[(3, 1)] = a24;
+        let mass_matrix = MassMatrix::new(mass, inertia, added).map_err(|e: SimError| {
+            ConfigError::out_of_range(path, "added_mass", "as given", &format!("a positive-definite mass matrix ({e})"))
+        })?;
+        let roll_inertia_total = ix + a44;
+        let roll_period_s = if gm > 0.0 {
+            std::f64::consts::TAU * (roll_inertia_total / (rho * g * volume * gm)).sqrt()
+        } else {
+            f64::NAN
+        };
+
+        // Resistance.
+        let curve = match &cfg.resistance {
+            ResistanceConfig::Ittc57 { form_factor, allowance, froude, cr } => ResistanceCurve::Ittc57 {
+                form_factor: *form_factor,
+                allowance: *allowance,
+                froude: froude.clone(),
+                cr: cr.clone(),
+            },
+            ResistanceConfig::CtTable { froude, ct } => ResistanceCurve::CtTable { froude: froude.clone(), ct: ct.clone() },
+        };
+        let resistance = Resistance {
+            curve,
+            wetted_surface_m2: raw
+                .resistance
+                .wetted_surface_m2
+                .unwrap_or(design.wetted_surface_m2 + design.wetted_transom_m2),
+            lpp_m: lpp,
+            rho_kg_m3: rho,
+            nu_m2_s: cfg.nu_m2_s,
+            g_m_s2: g,
+        };
+
+        // Propellers and rudders (twins mirrored about the centreline, starboard first).
+        let sides = |count: u32, y: f64| if count == 2 { vec![y.abs(), -y.abs()] } else { vec![0.0] };
+        let p = &raw.propellers;
+        let propellers: Vec<Propeller> = sides(p.count, p.y_m)
+            .into_iter()
+            .map(|y| Propeller {
+                diameter_m: p.diameter_m,
+                kt: p.kt.clone(),
+                wake_fraction: p.wake_fraction,
+                thrust_deduction: p.thrust_deduction,
+                position_m: body_point(p.x_ap_m, y, p.z_bl_m, lcg, kg),
+            })
+            .collect();
+        let mv = &raw.manoeuvring;
+        let side_force_z = kg - mv.side_force_z_bl_m.unwrap_or(0.5 * draught);
+        let rd = &raw.rudders;
+        let behind_propellers = rd.count == p.count;
+        let rudders: Vec<Rudder> = sides(rd.count, rd.y_m)
+            .into_iter()
+            .map(|y| Rudder {
+                area_m2: rd.area_m2,
+                span_m: rd.span_m,
+                position_m: body_point(rd.x_ap_m, y, rd.z_bl_m, lcg, kg),
+                propeller_diameter_m: if behind_propellers { p.diameter_m } else { 0.0 },
+                drag_deduction: rd.drag_deduction.unwrap_or(0.3),
+                hull_interaction: rd.hull_interaction.unwrap_or(0.2),
+                hull_force_x_m: rd.hull_force_x_ap_m.unwrap_or(0.05 * lpp) - lcg,
+                hull_force_z_m: side_force_z,
+                flow_straightening: rd.flow_straightening.unwrap_or(0.5),
+                slipstream_kappa: rd.slipstream_kappa.unwrap_or(0.5),
+                wake_ratio: rd.wake_ratio.unwrap_or(1.0),
+                rho_kg_m3: rho,
+            })
+            .collect();
+
+        // Manoeuvring hull.
+        let clarke = LinearDerivatives::clarke(lpp, beam, draught, form.cb);
+        let derivatives = LinearDerivatives {
+            yv: mv.yv.unwrap_or(clarke.yv),
+            yr: mv.yr.unwrap_or(clarke.yr),
+            nv: mv.nv.unwrap_or(clarke.nv),
+            nr: mv.nr.unwrap_or(clarke.nr),
+        };
+        let cross_strips = hull
+            .sections
+            .iter()
+            .filter_map(|s| {
+                let keel = s.half_breadths.first().map_or(draught, |p| p[0]);
+                let local = draught - keel;
+                (local > 0.0).then_some(CrossFlowStrip { x_m: s.x_ap_m - lcg, length_m: s.weight_m, draught_m: local })
+            })
+            .collect();
+        let manoeuvring = ManoeuvringHull {
+            derivatives,
+            lpp_m: lpp,
+            rho_kg_m3: rho,
+            cross_flow_cd: mv.cross_flow_cd.unwrap_or(0.6),
+            strips: cross_strips,
+            side_force_z_m: side_force_z,
+            a11_kg: added[(0, 0)],
+            a22_kg: added[(1, 1)],
+            a26_kg_m: a26,
+        };
+
+        // Damping.
+        let d = &raw.damping;
+        let omega_roll = if roll_period_s.is_finite() { std::f64::consts::TAU / roll_period_s } else { 0.0 };
+        let c33 = rho * g * design.awp_m2;
+        let c55 = rho * g * volume * design.gm_l_m(kg);
+        let m33 = mass_matrix.total[(2, 2)];
+        let m55 = mass_matrix.total[(4, 4)];
+        let damping = Damping {
+            roll_linear_n_m_s: Damping::linear_from_ratio(d.roll_zeta.unwrap_or(0.05), omega_roll, roll_inertia_total),
+            roll_quadratic_n_m_s2: d.roll_quadratic_n_m_s2.unwrap_or(0.0),
+            heave_linear_n_s_m: Damping::linear_from_ratio(d.heave_zeta.unwrap_or(0.2), (c33 / m33).sqrt(), m33),
+            pitch_linear_n_m_s: Damping::linear_from_ratio(d.pitch_zeta.unwrap_or(0.2), (c55.max(0.0) / m55).sqrt(), m55),
+        };
+
+        let forces = CalmWaterForces {
+            hydrostatic,
+            resistance: Some(resistance),
+            propellers,
+            rudders,
+            manoeuvring: Some(manoeuvring),
+            damping,
+            rho_kg_m3: rho,
+        };
+        Ok(Ship {
+            name: raw.name.clone(),
+            hull,
+            lpp_m: lpp,
+            draught_m: draught,
+            beam_m: beam,
+            block_coefficient: form.cb,
+            volume_m3: volume,
+            mass_kg: mass,
+            lcg_m: lcg,
+            kg_m: kg,
+            design_hydrostatics: design,
+            gm_t_m: gm,
+            roll_inertia_total_kg_m2: roll_inertia_total,
+            roll_period_s,
+            mass_matrix,
+            forces,
+            equilibrium,
+            rudder_max_rad: cfg.rudder_max_rad,
+            rudder_rate_rad_s: cfg.rudder_rate_rad_s,
+            warnings,
+        })
+    }
+
+    /// The state at rest in the equilibrium floating position, heading `heading_rad`,
+    /// moving ahead at `speed_m_s`, heeled by `roll_rad`.
+    #[must_use]
+    pub fn initial_state(&self, speed_m_s: f64, heading_rad: f64, roll_rad: f64) -> State {
+        let mut s = State::default();
+        s.eta[2] = self.equilibrium.z_g_m;
+        s.eta[3] = roll_rad;
+        s.eta[4] = self.equilibrium.pitch_rad;
+        s.eta[5] = heading_rad;
+        s.nu[0] = speed_m_s;
+        s
+    }
+
+    /// Propeller rate at which thrust balances resistance at `speed_m_s` on a straight
+    /// course (the self-propulsion point), rev/s. Zero at zero speed.
+    #[must_use]
+    pub fn self_propulsion_rps(&self, speed_m_s: f64) -> f64 {
+        if speed_m_s <= 0.0 || self.forces.propellers.is_empty() {
+            return 0.0;
+        }
+        let state = self.initial_state(speed_m_s, 0.0, 0.0);
+        let surge = |n: f64| {
+            self.forces
+                .evaluate(&state, &Actuators { rudder_rad: 0.0, propeller_rps: n }, 0.0)
+                .force_n
+                .x
+        };
+        // Surge force grows with n; bracket then bisect to round-off.
+        let (mut lo, mut hi) = (0.0, 1.0);
+        while surge(hi) < 0.0 && hi < 1.0e3 {
+            lo = hi;
+            hi *= 2.0;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if surge(mid) < 0.0 { lo = mid } else { hi = mid }
+            if hi - lo <= 1e-14 * hi {
+                break;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+}
+
+/// Newton iteration from the guess `z_guess_m` (earth Z of the CG) on (Z_G, θ) for zero vertical force and zero pitch moment of
+/// gravity and buoyancy, upright. The Jacobian is by central differences.
+///
+/// # Errors
+/// [`HydrostaticsError::NotConverged`] after 50 iterations or when the hull goes dry.
+pub fn find_equilibrium(hs: &HydrostaticForce, z_guess_m: f64) -> Result<Equilibrium, HydrostaticsError> {
+    let residual = |z: f64, th: f64| {
+        let f = hs.force(z, 0.0, th);
+        // Vertical (earth) force and pitch moment; body y is horizontal when φ = 0.
+        let down = crate::frames::down_in_body(0.0, th);
+        (f.force_n.dot(&down), f.moment_n_m.y)
+    };
+    let weight = hs.weight_n();
+    let (mut z, mut th) = (z_guess_m, 0.0);
+    for _ in 0..50 {
+        let (f1, f2) = residual(z, th);
+        if f1.abs() < 1e-11 * weight && f2.abs() < 1e-11 * weight * 1.0 {
+            return Ok(Equilibrium { z_g_m: z, pitch_rad: th });
+        }
+        let (hz, ht) = (1e-4, 1e-6);
+        let (a1, a2) = residual(z + hz, th);
+        let (b1, b2) = residual(z - hz, th);
+        let (c1, c2) = residual(z, th + ht);
+        let (d1, d2) = residual(z, th - ht);
+        let (j11, j21) = ((a1 - b1) / (2.0 * hz), (a2 - b2) / (2.0 * hz));
+        let (j12, j22) = ((c1 - d1) / (2.0 * ht), (c2 - d2) / (2.0 * ht));
+        let det = j11 * j22 - j12 * j21;
+        if !det.is_finite() || det == 0.0 {
+            return Err(HydrostaticsError::NotConverged("singular equilibrium Jacobian (is the hull dry?)".into()));
+        }
+        let dz = (f1 * j22 - f2 * j12) / det;
+        let dth = (j11 * f2 - j21 * f1) / det;
+        z -= dz;
+        th = (th - dth).clamp(-0.3, 0.3);
+    }
+    Err(HydrostaticsError::NotConverged("calm-water equilibrium after 50 Newton iterations".into()))
+}
+
+/// GM_T = −(∂K/∂φ)/(ρ g ∇) at the equilibrium, by a central difference of the
+/// hydrostatic roll moment at fixed CG depth and trim (the volume change with heel is
+/// second order, so its moment is third order and drops out).
+#[must_use]
+pub fn metacentric_height(hs: &HydrostaticForce, eq: &Equilibrium, rho_g_volume_n: f64) -> f64 {
+    let h = 1e-4;
+    let kp = hs.force(eq.z_g_m, h, eq.pitch_rad).moment_n_m.x;
+    let km = hs.force(eq.z_g_m, -h, eq.pitch_rad).moment_n_m.x;
+    -(kp - km) / (2.0 * h) / rho_g_volume_n
+}
