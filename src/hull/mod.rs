@@ -7,8 +7,10 @@
 //! trapezoidal rule over the given stations, the same rule as the reference
 //! hydrostatics of `configs/hulls/ropax_offsets.csv`.
 
+pub mod hydrostatics;
 pub mod offsets;
 pub mod section;
+pub mod wetted;
 
 use crate::error::ConfigError;
 use offsets::{Offsets, StationOffsets};
@@ -150,7 +152,11 @@ mod tests {
         let text = "x_m,z_m,half_breadth_m\n0,0,0\n0,10,4\n10,0,0\n10,10,6\n20,0,0\n20,10,2\n30,12,0\n30,14,1\n";
         let o = offsets::parse_offsets(text, Path::new("t.csv")).unwrap();
         let hull = Hull::from_offsets(&o, 5.0, Path::new("t.toml")).unwrap();
-        assert_eq!(hull.sections.len(), 3, "the station above the deck is dropped");
+        assert_eq!(
+            hull.sections.len(),
+            3,
+            "the station above the deck is dropped"
+        );
         let s = &hull.sections[1];
         assert_eq!(s.half_breadths.last().copied(), Some([5.0, 3.0]));
         // Triangle-with-top section: area of the trapezoid 0..5 m: ½·(0 + 6)·5 = 15 m².
