@@ -7,6 +7,7 @@
 //! trapezoidal rule over the given stations, the same rule as the reference
 //! hydrostatics of `configs/hulls/ropax_offsets.csv`.
 
+pub mod equilibrium;
 pub mod hydrostatics;
 pub mod offsets;
 pub mod section;
