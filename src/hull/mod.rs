@@ -8,6 +8,7 @@
 //! hydrostatics of `configs/hulls/ropax_offsets.csv`.
 
 pub mod equilibrium;
+pub mod gz;
 pub mod hydrostatics;
 pub mod offsets;
 pub mod section;
