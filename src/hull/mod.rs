@@ -11,6 +11,7 @@ pub mod equilibrium;
 pub mod gz;
 pub mod hydrostatics;
 pub mod offsets;
+pub mod report;
 pub mod section;
 pub mod wetted;
 
