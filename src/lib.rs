@@ -23,5 +23,7 @@ pub mod error;
 pub mod frames;
 /// Hull geometry, hydrostatics and mass properties.
 pub mod hull;
+/// Statistics of time series: turning-circle, zig-zag and roll-decay metrics, roll statistics.
+pub mod stats;
 /// Physical constants and unit conversions.
 pub mod units;
