@@ -23,6 +23,8 @@ pub mod error;
 pub mod frames;
 /// Hull geometry, hydrostatics and mass properties.
 pub mod hull;
+/// Output files: column tables as Parquet with metadata, JSON summaries, atomic writes.
+pub mod io;
 /// Statistics of time series: turning-circle, zig-zag and roll-decay metrics, roll statistics.
 pub mod stats;
 /// Physical constants and unit conversions.
