@@ -1,5 +1,5 @@
-//! Output files: column tables written as Parquet with key-value metadata, written
-//! atomically.
+//! Output files: column tables written as Parquet with key-value metadata, and JSON
+//! summaries, all written atomically.
 //!
 //! [`Table`](crate::io::Table) is a small column table (named columns of `f64`, `i64`,
 //! `u64`, `bool` or UTF-8 strings) built by the engine and written by
@@ -12,6 +12,7 @@
 //! Depends on: `error` (for [`OutputError`](crate::error::OutputError)).
 
 pub mod parquet;
+pub mod summary;
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
@@ -21,6 +22,7 @@ use crate::error::OutputError;
 pub use self::parquet::{
     read_parquet, read_parquet_f64_column, read_parquet_metadata, write_parquet,
 };
+pub use self::summary::write_json_atomic;
 
 /// The values of one column.
 #[derive(Clone, Debug, PartialEq)]
