@@ -384,6 +384,10 @@ pub fn decay_metrics(
         for w in peaks.windows(2) {
             let ((t1, p1), (t2, p2)) = (w[0], w[1]);
             let (a1, a2) = (p1.abs(), p2.abs());
+            if a1 <= 0.0 || a2 <= 0.0 {
+                // A half-cycle of exact zeros has no decrement.
+                continue;
+            }
             let log_decrement = (a1 / a2).ln();
             cycles.push(DecayCycle {
                 t_start_s: t1,

@@ -11,8 +11,8 @@
 //! Depends on: nothing in the crate (slices in, serialisable structs out).
 //!
 //! ## References
-//! See [`manoeuvre`](crate::stats::manoeuvre) (ITTC 7.5-04-02-01, IMO MSC.137(76) and MSC/Circ.1053, Kåsa 1976,
-//! ITTC 7.5-02-07-04.5, Himeno 1981).
+//! See [`manoeuvre`](crate::stats::manoeuvre): ITTC 7.5-04-02-01, IMO MSC.137(76) and
+//! MSC/Circ.1053, Kåsa 1976, ITTC 7.5-02-07-04.5, Himeno 1981.
 
 pub mod manoeuvre;
 pub mod roll;
