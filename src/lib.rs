@@ -35,7 +35,11 @@ pub mod hull;
 pub mod hydro;
 /// Small numerical helpers (interpolation, polynomials).
 pub mod interp;
+/// Output files: column tables as Parquet with metadata, JSON summaries, atomic writes.
+pub mod io;
 /// The assembled ship model.
 pub mod ship;
+/// Statistics of time series: turning-circle, zig-zag and roll-decay metrics, roll statistics.
+pub mod stats;
 /// Physical constants and unit conversions.
 pub mod units;

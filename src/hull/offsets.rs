@@ -130,7 +130,7 @@ pub fn parse_offsets(text: &str, path: &Path) -> Result<Offsets, ConfigError> {
             half_breadth_m: hb,
         };
         match stations.last_mut() {
-            Some(st) if x == st.x_ap_m => {
+            Some(st) if x.to_bits() == st.x_ap_m.to_bits() => {
                 let last_z = st.points.last().map_or(f64::NEG_INFINITY, |p| p.z_bl_m);
                 if z < last_z {
                     return Err(bad(
