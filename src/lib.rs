@@ -15,8 +15,15 @@
 #![warn(missing_docs)]
 #![warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 #![deny(clippy::float_cmp)]
-#![cfg_attr(test, allow(clippy::unwrap_used, clippy::expect_used, clippy::float_cmp))]
+#![cfg_attr(
+    test,
+    allow(clippy::unwrap_used, clippy::expect_used, clippy::float_cmp)
+)]
 
+/// The command line (clap).
+pub mod cli;
+/// The work behind each subcommand.
+pub mod commands;
 /// Configuration files: raw TOML, validated SI values.
 pub mod config;
 /// Controllers: steering gear and the standard manoeuvres.

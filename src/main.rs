@@ -1,1 +1,112 @@
-fn main() {}
+//! The `rollrisk` binary: parse, run the command, map the result to an exit code.
+
+use std::io::Write;
+use std::process::ExitCode;
+
+use clap::Parser;
+use rollrisk::cli::{Cli, Command};
+use rollrisk::commands::{CommandError, hydrostatics, simulate};
+
+/// Exit codes: 0 success, 1 runtime failure, 2 usage or config error.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Exit {
+    Success = 0,
+    Failure = 1,
+    Config = 2,
+}
+
+fn report(e: &CommandError) -> Exit {
+    eprintln!("rollrisk: error: {e}");
+    match e {
+        CommandError::Config(_) => Exit::Config,
+        _ => Exit::Failure,
+    }
+}
+
+/// Print to stdout; a closed pipe (e.g. `| head`) counts as success.
+fn print_out(text: &str) -> Exit {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Exit::Success,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Exit::Success,
+        Err(e) => {
+            eprintln!("rollrisk: error: stdout: {e}");
+            Exit::Failure
+        }
+    }
+}
+
+fn run(cli: Cli) -> Exit {
+    match cli.command {
+        Command::Simulate { run, out, quiet } => {
+            let prepared = match simulate::prepare(&run) {
+                Ok(p) => p,
+                Err(e) => return report(&e),
+            };
+            for w in &prepared.ship.warnings {
+                eprintln!("rollrisk: {w}");
+            }
+            let out = out.unwrap_or_else(|| {
+                let stem = run
+                    .file_stem()
+                    .map_or_else(|| "run".into(), |s| s.to_os_string());
+                std::path::Path::new("results").join(stem)
+            });
+            let started = std::time::Instant::now();
+            let outcome = simulate::execute(&prepared);
+            let cpu_s = started.elapsed().as_secs_f64();
+            if let Err(e) = simulate::write_outputs(&prepared, &outcome, &out) {
+                return report(&e);
+            }
+            if !quiet {
+                let s = &outcome.summary;
+                let roll = s.roll.as_ref().map_or(String::new(), |r| {
+                    format!(", roll {:.2}° to {:.2}°", r.min_deg, r.max_deg)
+                });
+                let text = format!(
+                    "{}: {} of {:.0} s simulated in {:.2} s ({:.0} × real time){roll}; wrote {}/timeseries.parquet and summary.json\n",
+                    s.manoeuvre,
+                    s.end,
+                    s.end_time_s,
+                    cpu_s,
+                    s.end_time_s / cpu_s.max(1e-9),
+                    out.display()
+                );
+                return print_out(&text);
+            }
+            Exit::Success
+        }
+        Command::Hydrostatics { ship, json } => match hydrostatics::hydrostatics_report(&ship) {
+            Ok((report_, warnings)) => {
+                for w in &warnings {
+                    eprintln!("rollrisk: {w}");
+                }
+                if json {
+                    match serde_json::to_string_pretty(&report_) {
+                        Ok(text) => print_out(&(text + "\n")),
+                        Err(e) => report(&CommandError::Runtime(e.to_string())),
+                    }
+                } else {
+                    print_out(&report_.to_table())
+                }
+            }
+            Err(e) => report(&e),
+        },
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() {
+                Exit::Config
+            } else {
+                Exit::Success
+            };
+            let _ = e.print();
+            return ExitCode::from(code as u8);
+        }
+    };
+    ExitCode::from(run(cli) as u8)
+}

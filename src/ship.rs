@@ -87,15 +87,28 @@ fn half_breadth_at(polyline: &[[f64; 2]], z_bl_m: f64) -> f64 {
     for w in polyline.windows(2) {
         let ([z0, y0], [z1, y1]) = (w[0], w[1]);
         if z_bl_m >= z0 && z_bl_m <= z1 {
-            return if z1 > z0 { y0 + (y1 - y0) * (z_bl_m - z0) / (z1 - z0) } else { y1 };
+            return if z1 > z0 {
+                y0 + (y1 - y0) * (z_bl_m - z0) / (z1 - z0)
+            } else {
+                y1
+            };
         }
         last = y1;
     }
-    if polyline.first().is_some_and(|p| z_bl_m < p[0]) { 0.0 } else { last }
+    if polyline.first().is_some_and(|p| z_bl_m < p[0]) {
+        0.0
+    } else {
+        last
+    }
 }
 
 fn hydro_err(path: &std::path::Path, key: &str, e: HydrostaticsError) -> ConfigError {
-    ConfigError::out_of_range(path, key, "as given", &format!("a floating condition of the hull ({e})"))
+    ConfigError::out_of_range(
+        path,
+        key,
+        "as given",
+        format!("a floating condition of the hull ({e})"),
+    )
 }
 
 impl Ship {
@@ -112,7 +125,7 @@ impl Ship {
                 path,
                 "hull.offsets",
                 format!("\"{}\"", raw.hull.offsets.display()),
-                &format!("a readable offsets CSV relative to the ship file ({source})"),
+                format!("a readable offsets CSV relative to the ship file ({source})"),
             ),
             other => other,
         })?;
@@ -127,18 +140,25 @@ impl Ship {
         let lpp = raw.hull.lpp_m;
         let draught = raw.hull.draught_m;
         if draught >= closed_at_m {
-            return Err(ConfigError::out_of_range(path, "hull.draught_m", draught, &format!("below the closing height {closed_at_m} m")));
+            return Err(ConfigError::out_of_range(
+                path,
+                "hull.draught_m",
+                draught,
+                format!("below the closing height {closed_at_m} m"),
+            ));
         }
         let design = Hydrostatics::compute(&hull, &FloatingPosition::upright(draught, 0.5 * lpp))
             .map_err(|e| hydro_err(path, "hull.draught_m", e))?;
-        let form = FormCoefficients::upright(&hull, draught, lpp).map_err(|e| hydro_err(path, "hull.draught_m", e))?;
+        let form = FormCoefficients::upright(&hull, draught, lpp)
+            .map_err(|e| hydro_err(path, "hull.draught_m", e))?;
         let volume = raw.mass.volume_m3.unwrap_or(design.volume_m3);
         let mass = rho * volume;
         let (lcg, kg) = (raw.mass.lcg_m, raw.mass.kg_m);
         let mut warnings = Vec::new();
 
         let hydrostatic = HydrostaticForce::new(&hull, lcg, kg, mass, rho, g);
-        let equilibrium = find_equilibrium(&hydrostatic, draught - kg).map_err(|e| hydro_err(path, "mass.volume_m3", e))?;
+        let equilibrium = find_equilibrium(&hydrostatic, draught - kg)
+            .map_err(|e| hydro_err(path, "mass.volume_m3", e))?;
         let gm = metacentric_height(&hydrostatic, &equilibrium, rho * g * volume);
         if gm <= 0.0 {
             warnings.push(format!(
@@ -150,11 +170,23 @@ impl Ship {
 
         // Mass properties.
         let beam = form.breadth_m;
-        let particulars = MainParticulars { lpp_m: lpp, beam_m: beam, draught_m: draught, block_coefficient: form.cb, volume_m3: volume };
+        let particulars = MainParticulars {
+            lpp_m: lpp,
+            beam_m: beam,
+            draught_m: draught,
+            block_coefficient: form.cb,
+            volume_m3: volume,
+        };
         let strips: Vec<(f64, f64, f64)> = hull
             .sections
             .iter()
-            .map(|s| (s.x_ap_m - lcg, 2.0 * half_breadth_at(&s.half_breadths, draught), s.weight_m))
+            .map(|s| {
+                (
+                    s.x_ap_m - lcg,
+                    2.0 * half_breadth_at(&s.half_breadths, draught),
+                    s.weight_m,
+                )
+            })
             .collect();
         let est = estimate_added_mass(&particulars, &strips, rho);
         let am = &raw.added_mass;
@@ -164,7 +196,14 @@ impl Ship {
                 let total = rho * g * volume * gm * (t / std::f64::consts::TAU).powi(2);
                 let a44 = a44.unwrap_or(fraction * total);
                 if a44 >= total {
-                    return Err(ConfigError::out_of_range(path, "added_mass.a44_kg_m2", a44, &format!("below the total roll inertia {total:.4e} kg·m² implied by mass.roll_period_s")));
+                    return Err(ConfigError::out_of_range(
+                        path,
+                        "added_mass.a44_kg_m2",
+                        a44,
+                        format!(
+                            "below the total roll inertia {total:.4e} kg·m² implied by mass.roll_period_s"
+                        ),
+                    ));
                 }
                 (total - a44, a44)
             }
@@ -182,7 +221,12 @@ impl Ship {
                 (ix, a44.unwrap_or(fraction / (1.0 - fraction) * ix))
             }
             (None, None, _) => {
-                return Err(ConfigError::out_of_range(path, "mass.roll_period_s", "missing", "given (or mass.kxx_m)"));
+                return Err(ConfigError::out_of_range(
+                    path,
+                    "mass.roll_period_s",
+                    "missing",
+                    "given (or mass.kxx_m)",
+                ));
             }
         };
         let kyy = raw.mass.kyy_m;
@@ -202,7 +246,12 @@ impl Ship {
         added[(1, 3)] = a24;
         added[(3, 1)] = a24;
         let mass_matrix = MassMatrix::new(mass, inertia, added).map_err(|e: SimError| {
-            ConfigError::out_of_range(path, "added_mass", "as given", &format!("a positive-definite mass matrix ({e})"))
+            ConfigError::out_of_range(
+                path,
+                "added_mass",
+                "as given",
+                format!("a positive-definite mass matrix ({e})"),
+            )
         })?;
         let roll_inertia_total = ix + a44;
         let roll_period_s = if gm > 0.0 {
@@ -213,13 +262,21 @@ impl Ship {
 
         // Resistance.
         let curve = match &cfg.resistance {
-            ResistanceConfig::Ittc57 { form_factor, allowance, froude, cr } => ResistanceCurve::Ittc57 {
+            ResistanceConfig::Ittc57 {
+                form_factor,
+                allowance,
+                froude,
+                cr,
+            } => ResistanceCurve::Ittc57 {
                 form_factor: *form_factor,
                 allowance: *allowance,
                 froude: froude.clone(),
                 cr: cr.clone(),
             },
-            ResistanceConfig::CtTable { froude, ct } => ResistanceCurve::CtTable { froude: froude.clone(), ct: ct.clone() },
+            ResistanceConfig::CtTable { froude, ct } => ResistanceCurve::CtTable {
+                froude: froude.clone(),
+                ct: ct.clone(),
+            },
         };
         let resistance = Resistance {
             curve,
@@ -234,7 +291,13 @@ impl Ship {
         };
 
         // Propellers and rudders (twins mirrored about the centreline, starboard first).
-        let sides = |count: u32, y: f64| if count == 2 { vec![y.abs(), -y.abs()] } else { vec![0.0] };
+        let sides = |count: u32, y: f64| {
+            if count == 2 {
+                vec![y.abs(), -y.abs()]
+            } else {
+                vec![0.0]
+            }
+        };
         let p = &raw.propellers;
         let propellers: Vec<Propeller> = sides(p.count, p.y_m)
             .into_iter()
@@ -282,7 +345,11 @@ impl Ship {
             .filter_map(|s| {
                 let keel = s.half_breadths.first().map_or(draught, |p| p[0]);
                 let local = draught - keel;
-                (local > 0.0).then_some(CrossFlowStrip { x_m: s.x_ap_m - lcg, length_m: s.weight_m, draught_m: local })
+                (local > 0.0).then_some(CrossFlowStrip {
+                    x_m: s.x_ap_m - lcg,
+                    length_m: s.weight_m,
+                    draught_m: local,
+                })
             })
             .collect();
         let manoeuvring = ManoeuvringHull {
@@ -299,16 +366,32 @@ impl Ship {
 
         // Damping.
         let d = &raw.damping;
-        let omega_roll = if roll_period_s.is_finite() { std::f64::consts::TAU / roll_period_s } else { 0.0 };
+        let omega_roll = if roll_period_s.is_finite() {
+            std::f64::consts::TAU / roll_period_s
+        } else {
+            0.0
+        };
         let c33 = rho * g * design.awp_m2;
         let c55 = rho * g * volume * design.gm_l_m(kg);
         let m33 = mass_matrix.total[(2, 2)];
         let m55 = mass_matrix.total[(4, 4)];
         let damping = Damping {
-            roll_linear_n_m_s: Damping::linear_from_ratio(d.roll_zeta.unwrap_or(0.05), omega_roll, roll_inertia_total),
+            roll_linear_n_m_s: Damping::linear_from_ratio(
+                d.roll_zeta.unwrap_or(0.05),
+                omega_roll,
+                roll_inertia_total,
+            ),
             roll_quadratic_n_m_s2: d.roll_quadratic_n_m_s2.unwrap_or(0.0),
-            heave_linear_n_s_m: Damping::linear_from_ratio(d.heave_zeta.unwrap_or(0.2), (c33 / m33).sqrt(), m33),
-            pitch_linear_n_m_s: Damping::linear_from_ratio(d.pitch_zeta.unwrap_or(0.2), (c55.max(0.0) / m55).sqrt(), m55),
+            heave_linear_n_s_m: Damping::linear_from_ratio(
+                d.heave_zeta.unwrap_or(0.2),
+                (c33 / m33).sqrt(),
+                m33,
+            ),
+            pitch_linear_n_m_s: Damping::linear_from_ratio(
+                d.pitch_zeta.unwrap_or(0.2),
+                (c55.max(0.0) / m55).sqrt(),
+                m55,
+            ),
         };
 
         let forces = CalmWaterForces {
@@ -367,7 +450,14 @@ impl Ship {
         let state = self.initial_state(speed_m_s, 0.0, 0.0);
         let surge = |n: f64| {
             self.forces
-                .evaluate(&state, &Actuators { rudder_rad: 0.0, propeller_rps: n }, 0.0)
+                .evaluate(
+                    &state,
+                    &Actuators {
+                        rudder_rad: 0.0,
+                        propeller_rps: n,
+                    },
+                    0.0,
+                )
                 .force_n
                 .x
         };
@@ -379,7 +469,11 @@ impl Ship {
         }
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
-            if surge(mid) < 0.0 { lo = mid } else { hi = mid }
+            if surge(mid) < 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
             if hi - lo <= 1e-14 * hi {
                 break;
             }
@@ -393,7 +487,10 @@ impl Ship {
 ///
 /// # Errors
 /// [`HydrostaticsError::NotConverged`] after 50 iterations or when the hull goes dry.
-pub fn find_equilibrium(hs: &HydrostaticForce, z_guess_m: f64) -> Result<Equilibrium, HydrostaticsError> {
+pub fn find_equilibrium(
+    hs: &HydrostaticForce,
+    z_guess_m: f64,
+) -> Result<Equilibrium, HydrostaticsError> {
     let residual = |z: f64, th: f64| {
         let f = hs.force(z, 0.0, th);
         // Vertical (earth) force and pitch moment; body y is horizontal when φ = 0.
@@ -405,7 +502,10 @@ pub fn find_equilibrium(hs: &HydrostaticForce, z_guess_m: f64) -> Result<Equilib
     for _ in 0..50 {
         let (f1, f2) = residual(z, th);
         if f1.abs() < 1e-11 * weight && f2.abs() < 1e-11 * weight * 1.0 {
-            return Ok(Equilibrium { z_g_m: z, pitch_rad: th });
+            return Ok(Equilibrium {
+                z_g_m: z,
+                pitch_rad: th,
+            });
         }
         let (hz, ht) = (1e-4, 1e-6);
         let (a1, a2) = residual(z + hz, th);
@@ -416,14 +516,18 @@ pub fn find_equilibrium(hs: &HydrostaticForce, z_guess_m: f64) -> Result<Equilib
         let (j12, j22) = ((c1 - d1) / (2.0 * ht), (c2 - d2) / (2.0 * ht));
         let det = j11 * j22 - j12 * j21;
         if !det.is_finite() || det == 0.0 {
-            return Err(HydrostaticsError::NotConverged("singular equilibrium Jacobian (is the hull dry?)".into()));
+            return Err(HydrostaticsError::NotConverged(
+                "singular equilibrium Jacobian (is the hull dry?)".into(),
+            ));
         }
         let dz = (f1 * j22 - f2 * j12) / det;
         let dth = (j11 * f2 - j21 * f1) / det;
         z -= dz;
         th = (th - dth).clamp(-0.3, 0.3);
     }
-    Err(HydrostaticsError::NotConverged("calm-water equilibrium after 50 Newton iterations".into()))
+    Err(HydrostaticsError::NotConverged(
+        "calm-water equilibrium after 50 Newton iterations".into(),
+    ))
 }
 
 /// GM_T = −(∂K/∂φ)/(ρ g ∇) at the equilibrium, by a central difference of the

@@ -35,11 +35,18 @@ impl Checker {
     ///
     /// # Errors
     /// Out of range or not finite.
-    pub fn in_open_closed(&self, key: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<f64, ConfigError> {
+    pub fn in_open_closed(
+        &self,
+        key: &str,
+        value: f64,
+        lo: f64,
+        hi: f64,
+        unit: &str,
+    ) -> Result<f64, ConfigError> {
         if value.is_finite() && value > lo && value <= hi {
             Ok(value)
         } else {
-            Err(self.error(key, value, &format!("in ({lo}, {hi}] {unit}").trim_end().to_string()))
+            Err(self.error(key, value, format!("in ({lo}, {hi}] {unit}").trim_end()))
         }
     }
 
@@ -47,11 +54,18 @@ impl Checker {
     ///
     /// # Errors
     /// Out of range or not finite.
-    pub fn in_closed(&self, key: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<f64, ConfigError> {
+    pub fn in_closed(
+        &self,
+        key: &str,
+        value: f64,
+        lo: f64,
+        hi: f64,
+        unit: &str,
+    ) -> Result<f64, ConfigError> {
         if value.is_finite() && value >= lo && value <= hi {
             Ok(value)
         } else {
-            Err(self.error(key, value, &format!("in [{lo}, {hi}] {unit}").trim_end().to_string()))
+            Err(self.error(key, value, format!("in [{lo}, {hi}] {unit}").trim_end()))
         }
     }
 
@@ -59,7 +73,11 @@ impl Checker {
     ///
     /// # Errors
     /// Empty, non-finite or non-increasing.
-    pub fn increasing_table(&self, key: &str, rows: &[[f64; 2]]) -> Result<(Vec<f64>, Vec<f64>), ConfigError> {
+    pub fn increasing_table(
+        &self,
+        key: &str,
+        rows: &[[f64; 2]],
+    ) -> Result<(Vec<f64>, Vec<f64>), ConfigError> {
         if rows.is_empty() {
             return Err(self.error(key, "[]", "a non-empty list of [x, y] rows"));
         }
@@ -75,7 +93,10 @@ impl Checker {
                 ));
             }
         }
-        Ok((rows.iter().map(|r| r[0]).collect(), rows.iter().map(|r| r[1]).collect()))
+        Ok((
+            rows.iter().map(|r| r[0]).collect(),
+            rows.iter().map(|r| r[1]).collect(),
+        ))
     }
 }
 
@@ -86,11 +107,19 @@ mod tests {
     #[test]
     fn messages_name_file_key_and_range() {
         let c = Checker::new(Path::new("ship.toml"));
-        let e = c.in_open_closed("hull.draught_m", -1.0, 0.0, 15.0, "m").unwrap_err();
-        assert_eq!(e.to_string(), "ship.toml: key `hull.draught_m` = -1: must be in (0, 15] m");
+        let e = c
+            .in_open_closed("hull.draught_m", -1.0, 0.0, 15.0, "m")
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "ship.toml: key `hull.draught_m` = -1: must be in (0, 15] m"
+        );
         assert!(c.in_closed("a", 0.0, 0.0, 1.0, "").is_ok());
         assert!(c.in_closed("a", f64::NAN, 0.0, 1.0, "").is_err());
-        let e = c.increasing_table("t", &[[0.1, 1.0], [0.1, 2.0]]).unwrap_err().to_string();
+        let e = c
+            .increasing_table("t", &[[0.1, 1.0], [0.1, 2.0]])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("key `t[1]`"), "{e}");
     }
 }

@@ -153,51 +153,135 @@ impl RunConfig {
         let base = path.parent().unwrap_or_else(|| Path::new("."));
         let ship_path = base.join(&raw.ship);
         if !ship_path.is_file() {
-            return Err(c.error("ship", format!("\"{}\"", raw.ship.display()), "an existing ship file (path relative to the run file)"));
+            return Err(c.error(
+                "ship",
+                format!("\"{}\"", raw.ship.display()),
+                "an existing ship file (path relative to the run file)",
+            ));
         }
         let ship = ShipConfig::from_file(&ship_path)?;
-        let duration_s = c.in_open_closed("duration_s", raw.duration_s, 0.0, MAX_DURATION_S, "s")?;
+        let duration_s =
+            c.in_open_closed("duration_s", raw.duration_s, 0.0, MAX_DURATION_S, "s")?;
         let dt_s = c.in_open_closed("dt_s", raw.dt_s.unwrap_or(0.05), 0.0, 1.0, "s")?;
-        let out = c.in_closed("output_interval_s", raw.output_interval_s.unwrap_or(0.5), dt_s, 3600.0, "s (at least dt_s)")?;
+        let out = c.in_closed(
+            "output_interval_s",
+            raw.output_interval_s.unwrap_or(0.5),
+            dt_s,
+            3600.0,
+            "s (at least dt_s)",
+        )?;
         let output_every_steps = ((out / dt_s).round() as u64).max(1);
         let capsize_roll_rad = c
-            .in_open_closed("capsize_roll_deg", raw.capsize_roll_deg.unwrap_or(50.0), 0.0, 90.0, "degrees")?
+            .in_open_closed(
+                "capsize_roll_deg",
+                raw.capsize_roll_deg.unwrap_or(50.0),
+                0.0,
+                90.0,
+                "degrees",
+            )?
             .to_radians();
         let m = &raw.manoeuvre;
         let key = |k: &str| format!("manoeuvre.{k}");
         let side = match m.side.as_deref() {
             None | Some("starboard") => Side::Starboard,
             Some("port") => Side::Port,
-            Some(other) => return Err(c.error(&key("side"), format!("\"{other}\""), "\"starboard\" or \"port\"")),
+            Some(other) => {
+                return Err(c.error(
+                    &key("side"),
+                    format!("\"{other}\""),
+                    "\"starboard\" or \"port\"",
+                ));
+            }
         };
-        let heading_rad = c.in_closed(&key("heading_deg"), m.heading_deg.unwrap_or(0.0), -360.0, 360.0, "degrees")?.to_radians();
+        let heading_rad = c
+            .in_closed(
+                &key("heading_deg"),
+                m.heading_deg.unwrap_or(0.0),
+                -360.0,
+                360.0,
+                "degrees",
+            )?
+            .to_radians();
         let speed_default = match m.kind.as_str() {
             "free" | "roll_decay" => Some(0.0),
             _ => None,
         };
         let speed_kn = match m.speed_kn.or(speed_default) {
             Some(s) => c.in_closed(&key("speed_kn"), s, 0.0, 40.0, "knots")?,
-            None => return Err(c.error(&key("speed_kn"), "missing", &format!("given for a {} manoeuvre, in [0, 40] knots", m.kind))),
+            None => {
+                return Err(c.error(
+                    &key("speed_kn"),
+                    "missing",
+                    &format!("given for a {} manoeuvre, in [0, 40] knots", m.kind),
+                ));
+            }
         };
-        let execute_s = c.in_closed(&key("execute_s"), m.execute_s.unwrap_or(60.0), 0.0, duration_s, "s (within the run)")?;
+        let execute_s = c.in_closed(
+            &key("execute_s"),
+            m.execute_s.unwrap_or(60.0),
+            0.0,
+            duration_s,
+            "s (within the run)",
+        )?;
         let max_rudder_deg = ship.rudder_max_rad.to_degrees();
         let rudder = |default: f64| -> Result<f64, ConfigError> {
-            Ok(c.in_open_closed(&key("rudder_deg"), m.rudder_deg.unwrap_or(default), 0.0, max_rudder_deg, "degrees (the ship's rudder limit)")?
-                .to_radians())
+            Ok(c.in_open_closed(
+                &key("rudder_deg"),
+                m.rudder_deg.unwrap_or(default),
+                0.0,
+                max_rudder_deg,
+                "degrees (the ship's rudder limit)",
+            )?
+            .to_radians())
         };
         let manoeuvre = match m.kind.as_str() {
             "free" => Manoeuvre::Free,
             "roll_decay" => Manoeuvre::RollDecay {
-                initial_roll_rad: c.in_closed(&key("initial_roll_deg"), m.initial_roll_deg.unwrap_or(10.0), -60.0, 60.0, "degrees")?.to_radians(),
+                initial_roll_rad: c
+                    .in_closed(
+                        &key("initial_roll_deg"),
+                        m.initial_roll_deg.unwrap_or(10.0),
+                        -60.0,
+                        60.0,
+                        "degrees",
+                    )?
+                    .to_radians(),
             },
-            "turning_circle" => Manoeuvre::TurningCircle { rudder_rad: rudder(35.0)?, side, execute_s },
+            "turning_circle" => Manoeuvre::TurningCircle {
+                rudder_rad: rudder(35.0)?,
+                side,
+                execute_s,
+            },
             "zigzag" => {
-                let zz = c.in_open_closed(&key("zigzag_deg"), m.zigzag_deg.unwrap_or(10.0), 0.0, 90.0, "degrees")?;
-                Manoeuvre::Zigzag { rudder_rad: rudder(zz)?, heading_change_rad: zz.to_radians(), side, execute_s }
+                let zz = c.in_open_closed(
+                    &key("zigzag_deg"),
+                    m.zigzag_deg.unwrap_or(10.0),
+                    0.0,
+                    90.0,
+                    "degrees",
+                )?;
+                Manoeuvre::Zigzag {
+                    rudder_rad: rudder(zz)?,
+                    heading_change_rad: zz.to_radians(),
+                    side,
+                    execute_s,
+                }
             }
             "course_keeping" => Manoeuvre::CourseKeeping {
-                kp: c.in_closed(&key("autopilot_kp"), m.autopilot_kp.unwrap_or(2.0), 0.0, 100.0, "")?,
-                kd_s: c.in_closed(&key("autopilot_kd_s"), m.autopilot_kd_s.unwrap_or(20.0), 0.0, 1000.0, "s")?,
+                kp: c.in_closed(
+                    &key("autopilot_kp"),
+                    m.autopilot_kp.unwrap_or(2.0),
+                    0.0,
+                    100.0,
+                    "",
+                )?,
+                kd_s: c.in_closed(
+                    &key("autopilot_kd_s"),
+                    m.autopilot_kd_s.unwrap_or(20.0),
+                    0.0,
+                    1000.0,
+                    "s",
+                )?,
             },
             other => {
                 return Err(c.error(&key("type"), format!("\"{other}\""), "one of \"free\", \"roll_decay\", \"turning_circle\", \"zigzag\", \"course_keeping\""));

@@ -292,13 +292,31 @@ impl ShipConfig {
             c.in_open_closed("hull.closed_at_m", z, 0.0, 100.0, "m")?;
         }
         let top = h.closed_at_m.unwrap_or(100.0);
-        c.in_open_closed("hull.draught_m", h.draught_m, 0.0, top, "m (below the closing height)")?;
+        c.in_open_closed(
+            "hull.draught_m",
+            h.draught_m,
+            0.0,
+            top,
+            "m (below the closing height)",
+        )?;
         let m = &raw.mass;
         if let Some(v) = m.volume_m3 {
             c.in_open_closed("mass.volume_m3", v, 0.0, 1.0e7, "m³")?;
         }
-        c.in_closed("mass.lcg_m", m.lcg_m, -0.5 * lpp, 1.5 * lpp, "m from the AP")?;
-        c.in_open_closed("mass.kg_m", m.kg_m, 0.0, top, "m above the baseline, below the closing height")?;
+        c.in_closed(
+            "mass.lcg_m",
+            m.lcg_m,
+            -0.5 * lpp,
+            1.5 * lpp,
+            "m from the AP",
+        )?;
+        c.in_open_closed(
+            "mass.kg_m",
+            m.kg_m,
+            0.0,
+            top,
+            "m above the baseline, below the closing height",
+        )?;
         match (m.roll_period_s, m.kxx_m) {
             (Some(t), None) => {
                 c.in_open_closed("mass.roll_period_s", t, 0.0, 200.0, "s")?;
@@ -307,10 +325,18 @@ impl ShipConfig {
                 c.in_open_closed("mass.kxx_m", k, 0.0, lpp, "m")?;
             }
             (Some(t), Some(_)) => {
-                return Err(c.error("mass.roll_period_s", t, "given alone: give roll_period_s or kxx_m, not both"));
+                return Err(c.error(
+                    "mass.roll_period_s",
+                    t,
+                    "given alone: give roll_period_s or kxx_m, not both",
+                ));
             }
             (None, None) => {
-                return Err(c.error("mass.roll_period_s", "missing", "given: give roll_period_s or kxx_m"));
+                return Err(c.error(
+                    "mass.roll_period_s",
+                    "missing",
+                    "given: give roll_period_s or kxx_m",
+                ));
             }
         }
         c.in_open_closed("mass.kyy_m", m.kyy_m, 0.0, lpp, "m")?;
@@ -338,16 +364,39 @@ impl ShipConfig {
             "ittc57" => {
                 let rows = r.residual.as_deref().unwrap_or(&[]);
                 let (froude, cr) = c.increasing_table("resistance.residual", rows)?;
-                let form_factor = c.in_closed("resistance.form_factor", r.form_factor.unwrap_or(0.0), 0.0, 2.0, "")?;
-                let allowance = c.in_closed("resistance.allowance", r.allowance.unwrap_or(0.0), -0.01, 0.01, "")?;
-                ResistanceConfig::Ittc57 { form_factor, allowance, froude, cr }
+                let form_factor = c.in_closed(
+                    "resistance.form_factor",
+                    r.form_factor.unwrap_or(0.0),
+                    0.0,
+                    2.0,
+                    "",
+                )?;
+                let allowance = c.in_closed(
+                    "resistance.allowance",
+                    r.allowance.unwrap_or(0.0),
+                    -0.01,
+                    0.01,
+                    "",
+                )?;
+                ResistanceConfig::Ittc57 {
+                    form_factor,
+                    allowance,
+                    froude,
+                    cr,
+                }
             }
             "ct_table" => {
                 let rows = r.ct.as_deref().unwrap_or(&[]);
                 let (froude, ct) = c.increasing_table("resistance.ct", rows)?;
                 ResistanceConfig::CtTable { froude, ct }
             }
-            other => return Err(c.error("resistance.method", format!("\"{other}\""), "\"ittc57\" or \"ct_table\"")),
+            other => {
+                return Err(c.error(
+                    "resistance.method",
+                    format!("\"{other}\""),
+                    "\"ittc57\" or \"ct_table\"",
+                ));
+            }
         };
         if let Some(s) = r.wetted_surface_m2 {
             c.in_open_closed("resistance.wetted_surface_m2", s, 0.0, 1.0e6, "m²")?;
@@ -358,18 +407,40 @@ impl ShipConfig {
         }
         c.in_open_closed("propellers.diameter_m", p.diameter_m, 0.0, 20.0, "m")?;
         if p.kt.is_empty() || p.kt.iter().any(|k| !k.is_finite()) {
-            return Err(c.error("propellers.kt", format!("{:?}", p.kt), "a non-empty list of finite coefficients"));
+            return Err(c.error(
+                "propellers.kt",
+                format!("{:?}", p.kt),
+                "a non-empty list of finite coefficients",
+            ));
         }
         c.in_closed("propellers.wake_fraction", p.wake_fraction, 0.0, 0.8, "")?;
-        c.in_closed("propellers.thrust_deduction", p.thrust_deduction, 0.0, 0.8, "")?;
+        c.in_closed(
+            "propellers.thrust_deduction",
+            p.thrust_deduction,
+            0.0,
+            0.8,
+            "",
+        )?;
         let rd = &raw.rudders;
         if !(1..=2).contains(&rd.count) {
             return Err(c.error("rudders.count", rd.count, "1 or 2"));
         }
         c.in_open_closed("rudders.area_m2", rd.area_m2, 0.0, 500.0, "m²")?;
         c.in_open_closed("rudders.span_m", rd.span_m, 0.0, 50.0, "m")?;
-        let max_deg = c.in_open_closed("rudders.max_angle_deg", rd.max_angle_deg.unwrap_or(35.0), 0.0, 90.0, "degrees")?;
-        let rate_deg = c.in_open_closed("rudders.rate_deg_s", rd.rate_deg_s.unwrap_or(2.3), 0.0, 90.0, "degrees per second")?;
+        let max_deg = c.in_open_closed(
+            "rudders.max_angle_deg",
+            rd.max_angle_deg.unwrap_or(35.0),
+            0.0,
+            90.0,
+            "degrees",
+        )?;
+        let rate_deg = c.in_open_closed(
+            "rudders.rate_deg_s",
+            rd.rate_deg_s.unwrap_or(2.3),
+            0.0,
+            90.0,
+            "degrees per second",
+        )?;
         for (key, v, hi) in [
             ("rudders.drag_deduction", rd.drag_deduction, 1.0),
             ("rudders.hull_interaction", rd.hull_interaction, 2.0),
@@ -399,9 +470,28 @@ impl ShipConfig {
             c.in_closed("damping.roll_quadratic_n_m_s2", q, 0.0, 1.0e15, "N·m·s²")?;
         }
         let w = &raw.water;
-        let rho_kg_m3 = c.in_closed("water.density_kg_m3", w.density_kg_m3.unwrap_or(crate::units::RHO_SEA_KG_M3), 900.0, 1100.0, "kg/m³")?;
-        let nu_m2_s = c.in_open_closed("water.kinematic_viscosity_m2_s", w.kinematic_viscosity_m2_s.unwrap_or(crate::units::NU_SEA_M2_S), 0.0, 1e-4, "m²/s")?;
-        let g_m_s2 = c.in_closed("water.gravity_m_s2", w.gravity_m_s2.unwrap_or(crate::units::G_M_S2), 9.7, 9.9, "m/s²")?;
+        let rho_kg_m3 = c.in_closed(
+            "water.density_kg_m3",
+            w.density_kg_m3.unwrap_or(crate::units::RHO_SEA_KG_M3),
+            900.0,
+            1100.0,
+            "kg/m³",
+        )?;
+        let nu_m2_s = c.in_open_closed(
+            "water.kinematic_viscosity_m2_s",
+            w.kinematic_viscosity_m2_s
+                .unwrap_or(crate::units::NU_SEA_M2_S),
+            0.0,
+            1e-4,
+            "m²/s",
+        )?;
+        let g_m_s2 = c.in_closed(
+            "water.gravity_m_s2",
+            w.gravity_m_s2.unwrap_or(crate::units::G_M_S2),
+            9.7,
+            9.9,
+            "m/s²",
+        )?;
         let base = path.parent().unwrap_or_else(|| Path::new("."));
         let offsets_path = base.join(&h.offsets);
         Ok(Self {

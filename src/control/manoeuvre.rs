@@ -29,7 +29,12 @@ pub struct ManoeuvreController {
 impl ManoeuvreController {
     /// A controller starting from rudder amidships.
     #[must_use]
-    pub fn new(manoeuvre: Manoeuvre, gear: SteeringGear, propeller_rps: f64, heading_ref_rad: f64) -> Self {
+    pub fn new(
+        manoeuvre: Manoeuvre,
+        gear: SteeringGear,
+        propeller_rps: f64,
+        heading_ref_rad: f64,
+    ) -> Self {
         let zigzag_sign = match manoeuvre {
             Manoeuvre::Zigzag { side, .. } => side.sign(),
             _ => Side::Starboard.sign(),
@@ -46,14 +51,23 @@ impl ManoeuvreController {
     fn command(&mut self, t_s: f64, state: &State) -> f64 {
         match self.manoeuvre {
             Manoeuvre::Free | Manoeuvre::RollDecay { .. } => 0.0,
-            Manoeuvre::TurningCircle { rudder_rad, side, execute_s } => {
+            Manoeuvre::TurningCircle {
+                rudder_rad,
+                side,
+                execute_s,
+            } => {
                 if t_s >= execute_s {
                     side.sign() * rudder_rad
                 } else {
                     0.0
                 }
             }
-            Manoeuvre::Zigzag { rudder_rad, heading_change_rad, execute_s, .. } => {
+            Manoeuvre::Zigzag {
+                rudder_rad,
+                heading_change_rad,
+                execute_s,
+                ..
+            } => {
                 if t_s < execute_s {
                     return 0.0;
                 }

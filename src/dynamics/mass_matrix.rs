@@ -139,7 +139,7 @@ mod tests {
     #[test]
     fn inverse_is_inverse() {
         let m = sample();
-        assert_relative_eq!(m.total * m.inverse, Matrix6::identity(), epsilon = 1e-9);
+        assert!((m.total * m.inverse - Matrix6::identity()).norm() < 1e-9);
     }
 
     #[test]

@@ -26,7 +26,12 @@ impl Rk4 {
         if dt_s.is_finite() && dt_s > 0.0 && dt_s <= Self::MAX_DT_S {
             Ok(Self { dt_s })
         } else {
-            Err(ConfigError::out_of_range(source, "dt_s", dt_s, "in (0, 1] s"))
+            Err(ConfigError::out_of_range(
+                source,
+                "dt_s",
+                dt_s,
+                "in (0, 1] s",
+            ))
         }
     }
 

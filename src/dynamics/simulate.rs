@@ -61,8 +61,7 @@ impl<F: ForceModel> Simulator<F> {
     /// One RK4 step.
     #[must_use]
     pub fn step(&self, state: &State, actuators: &Actuators, t_s: f64) -> State {
-        self.rk4
-            .step(state, t_s, |s, t| self.rate(s, actuators, t))
+        self.rk4.step(state, t_s, |s, t| self.rate(s, actuators, t))
     }
 
     /// Integrate from `initial` for `duration_s`. The controller is asked once per step;

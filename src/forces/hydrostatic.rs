@@ -25,7 +25,7 @@ use super::{Actuators, Force6, ForceModel};
 use crate::dynamics::state::State;
 use crate::frames::down_in_body;
 use crate::hull::Hull;
-use crate::hull::section::clip_integrals;
+use crate::hull::section::PreparedPolygon;
 
 /// One section in body coordinates.
 #[derive(Clone, Debug)]
@@ -34,8 +34,8 @@ struct BodySection {
     x_m: f64,
     /// Trapezoidal weight along x, m.
     weight_m: f64,
-    /// Closed polygon (y_m, z_bl_m).
-    polygon: Vec<[f64; 2]>,
+    /// Closed polygon (y_m, z_bl_m), prepared for fast clipping.
+    polygon: PreparedPolygon,
 }
 
 /// Immersed volume and its first moments about the CG (body axes).
@@ -76,7 +76,7 @@ impl HydrostaticForce {
             .map(|s| BodySection {
                 x_m: s.x_ap_m - lcg_m,
                 weight_m: s.weight_m,
-                polygon: s.polygon.clone(),
+                polygon: PreparedPolygon::new(&s.polygon),
             })
             .collect();
         Self {
@@ -97,7 +97,7 @@ impl HydrostaticForce {
         let mut moment = Vector3::zeros();
         for s in &self.sections {
             let c = z_g_m + d.x * s.x_m + d.z * self.kg_m;
-            let integ = clip_integrals(&s.polygon, d.y, -d.z, c);
+            let integ = s.polygon.clip(d.y, -d.z, c);
             if integ.area_m2 <= 0.0 {
                 continue;
             }
@@ -190,8 +190,9 @@ mod tests {
         let bm = 400.0 / 48.0;
         let gm = 2.0 + bm - 5.0;
         let phi: f64 = 0.15;
-        // Wall-sided heel at constant displacement keeps the CG depth in earth axes.
-        let f = hs.force(z_g, phi, 0.0);
+        // Wall-sided heel at constant displacement: the waterline still passes through
+        // the centreline at the draught, 1 m below G, so G sits cos φ above the surface.
+        let f = hs.force(z_g * phi.cos(), phi, 0.0);
         let gz = phi.sin() * (gm + 0.5 * bm * phi.tan().powi(2));
         assert_relative_eq!(-f.moment_n_m.x, mass * g * gz, max_relative = 1e-9);
         assert!(f.force_n.z.abs() < 1e-6 * mass * g);

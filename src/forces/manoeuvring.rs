@@ -136,7 +136,11 @@ mod tests {
         // L 158, B 25, T 6.1, CB 0.571: π(T/L)² = 4.6826e-3.
         let d = LinearDerivatives::clarke(158.0, 25.0, 6.1, 0.571);
         let k = std::f64::consts::PI * (6.1f64 / 158.0).powi(2);
-        assert_relative_eq!(d.yv, -k * (1.0 + 0.4 * 0.571 * 25.0 / 6.1), max_relative = 1e-12);
+        assert_relative_eq!(
+            d.yv,
+            -k * (1.0 + 0.4 * 0.571 * 25.0 / 6.1),
+            max_relative = 1e-12
+        );
         assert_relative_eq!(k, 4.6826e-3, max_relative = 1e-4);
         assert!(d.yv < 0.0 && d.nv < 0.0 && d.nr < 0.0);
     }
@@ -167,10 +171,15 @@ mod tests {
             a26_kg_m: a26,
         };
         let u = 8.0;
-        let total = |nu: Vector6<f64>| hull.force(&nu).to_vector() + added_mass_coriolis_force(&a, &nu);
+        let total =
+            |nu: Vector6<f64>| hull.force(&nu).to_vector() + added_mass_coriolis_force(&a, &nu);
         let h = 1e-5;
-        let dv = (total(Vector6::new(u, h, 0., 0., 0., 0.)) - total(Vector6::new(u, -h, 0., 0., 0., 0.))) / (2.0 * h);
-        let dr = (total(Vector6::new(u, 0., 0., 0., 0., h)) - total(Vector6::new(u, 0., 0., 0., 0., -h))) / (2.0 * h);
+        let dv = (total(Vector6::new(u, h, 0., 0., 0., 0.))
+            - total(Vector6::new(u, -h, 0., 0., 0., 0.)))
+            / (2.0 * h);
+        let dr = (total(Vector6::new(u, 0., 0., 0., 0., h))
+            - total(Vector6::new(u, 0., 0., 0., 0., -h)))
+            / (2.0 * h);
         let q = 0.5 * 1025.0 * u;
         let d = hull.derivatives;
         let l: f64 = 158.0;

@@ -85,7 +85,8 @@ impl Rudder {
         let v_r = self.flow_straightening * (v + self.position_m.x * r);
         let alpha = delta_rad + v_r.atan2(u_r);
         let inflow2 = u_r * u_r + v_r * v_r;
-        let f_n = 0.5 * self.rho_kg_m3 * self.area_m2 * inflow2 * self.normal_force_slope() * alpha.sin();
+        let f_n =
+            0.5 * self.rho_kg_m3 * self.area_m2 * inflow2 * self.normal_force_slope() * alpha.sin();
         let (sd, cd) = delta_rad.sin_cos();
         let on_rudder = Vector3::new(-(1.0 - self.drag_deduction) * f_n * sd, -f_n * cd, 0.0);
         let on_hull = Vector3::new(0.0, -self.hull_interaction * f_n * cd, 0.0);
@@ -131,7 +132,11 @@ mod tests {
         let fa = 6.13 * aspect / (aspect + 2.25);
         let fnorm = 0.5 * 1025.0 * 10.0 * 64.0 * fa * delta.sin();
         assert_relative_eq!(f.force_n.y, -fnorm * delta.cos(), max_relative = 1e-12);
-        assert_relative_eq!(f.force_n.x, -0.7 * fnorm * delta.sin(), max_relative = 1e-12);
+        assert_relative_eq!(
+            f.force_n.x,
+            -0.7 * fnorm * delta.sin(),
+            max_relative = 1e-12
+        );
         // Stern pushed to port → yaw moment to starboard; rudder below G → roll to starboard.
         assert!(f.moment_n_m.z > 0.0);
         assert!(f.moment_n_m.x > 0.0);

@@ -216,16 +216,22 @@ mod tests {
 
     #[test]
     fn rejects_z_decreasing_and_negative_breadth() {
-        let e = parse(&GOOD.replace("10,5,5", "10,-1,5")).unwrap_err().to_string();
+        let e = parse(&GOOD.replace("10,5,5", "10,-1,5"))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("column `z_m`"), "{e}");
-        let e = parse(&GOOD.replace("10,5,5", "10,5,-2")).unwrap_err().to_string();
+        let e = parse(&GOOD.replace("10,5,5", "10,5,-2"))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("`half_breadth_m` = -2: must be ≥ 0"), "{e}");
     }
 
     #[test]
     fn rejects_bad_header_and_short_rows() {
         assert!(parse("x,z,y\n").unwrap_err().to_string().contains("header"));
-        let e = parse(&GOOD.replace("10,5,5", "10,5")).unwrap_err().to_string();
+        let e = parse(&GOOD.replace("10,5,5", "10,5"))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("three comma-separated"), "{e}");
     }
 }

@@ -129,6 +129,163 @@ pub fn polygon_integrals(polygon: &[[f64; 2]]) -> SectionIntegrals {
     acc.finish()
 }
 
+/// Number of polygon edges per chunk of a [`PreparedPolygon`]: small enough that only
+/// the one or two chunks the waterline cuts are walked edge by edge, large enough that
+/// the chunk tests stay few (58 sections × 8 chunks for the RoPax).
+const CHUNK_EDGES: usize = 8;
+
+/// Green's-theorem terms of one edge (p, q): (c, (y_p + y_q) c, (z_p + z_q) c),
+/// c = y_p z_q − y_q z_p.
+#[inline]
+fn edge_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 3] {
+    let cross = p[0] * q[1] - q[0] * p[1];
+    [cross, (p[0] + q[0]) * cross, (p[1] + q[1]) * cross]
+}
+
+/// A run of consecutive edges with their bounding box and summed terms.
+#[derive(Clone, Debug, PartialEq)]
+struct Chunk {
+    first_edge: usize,
+    end_edge: usize,
+    y_range: [f64; 2],
+    z_range: [f64; 2],
+    terms: [f64; 3],
+}
+
+/// A section polygon prepared for fast repeated clipping inside the time step.
+///
+/// The edges are grouped in chunks with bounding boxes. Against a cut line, a chunk
+/// whose box lies wholly on the wet side adds its precomputed Green's terms, a chunk
+/// wholly dry adds nothing, and only the chunks that the line crosses are walked edge
+/// by edge (the Sutherland–Hodgman rule of [`clip_integrals`], with the cut-line
+/// edges joining each exit crossing to the next entry). The result equals
+/// [`clip_integrals`] up to the order of summation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PreparedPolygon {
+    vertices: Vec<[f64; 2]>,
+    edges: Vec<[f64; 3]>,
+    chunks: Vec<Chunk>,
+}
+
+impl PreparedPolygon {
+    /// Prepare a closed counter-clockwise polygon.
+    #[must_use]
+    pub fn new(polygon: &[[f64; 2]]) -> Self {
+        let n = polygon.len();
+        let edges: Vec<[f64; 3]> = (0..n)
+            .map(|i| edge_terms(polygon[i], polygon[(i + 1) % n]))
+            .collect();
+        let chunks = (0..n)
+            .step_by(CHUNK_EDGES)
+            .map(|first_edge| {
+                let end_edge = (first_edge + CHUNK_EDGES).min(n);
+                let mut y_range = [f64::INFINITY, f64::NEG_INFINITY];
+                let mut z_range = [f64::INFINITY, f64::NEG_INFINITY];
+                let mut terms = [0.0; 3];
+                for i in first_edge..end_edge {
+                    for p in [polygon[i], polygon[(i + 1) % n]] {
+                        y_range = [y_range[0].min(p[0]), y_range[1].max(p[0])];
+                        z_range = [z_range[0].min(p[1]), z_range[1].max(p[1])];
+                    }
+                    for k in 0..3 {
+                        terms[k] += edges[i][k];
+                    }
+                }
+                Chunk {
+                    first_edge,
+                    end_edge,
+                    y_range,
+                    z_range,
+                    terms,
+                }
+            })
+            .collect();
+        Self {
+            vertices: polygon.to_vec(),
+            edges,
+            chunks,
+        }
+    }
+
+    /// The polygon's vertices.
+    #[must_use]
+    pub fn vertices(&self) -> &[[f64; 2]] {
+        &self.vertices
+    }
+
+    /// Integrals over the part where a·y + b·z + c ≥ 0 (as [`clip_integrals`]).
+    #[must_use]
+    pub fn clip(&self, a: f64, b: f64, c: f64) -> SectionIntegrals {
+        let n = self.vertices.len();
+        if n < 3 {
+            return SectionIntegrals::default();
+        }
+        let side = |p: &[f64; 2]| a * p[0] + b * p[1] + c;
+        let mut sum = [0.0f64; 3];
+        let mut add = |t: [f64; 3]| {
+            sum[0] += t[0];
+            sum[1] += t[1];
+            sum[2] += t[2];
+        };
+        let mut first_entry: Option<[f64; 2]> = None;
+        let mut last_exit: Option<[f64; 2]> = None;
+        let mut any_wet = false;
+        for chunk in &self.chunks {
+            // Extremes of a linear function over the box are at its corners.
+            let (ay0, ay1) = (a * chunk.y_range[0], a * chunk.y_range[1]);
+            let (bz0, bz1) = (b * chunk.z_range[0], b * chunk.z_range[1]);
+            let lo = c + ay0.min(ay1) + bz0.min(bz1);
+            let hi = c + ay0.max(ay1) + bz0.max(bz1);
+            if lo >= 0.0 {
+                add(chunk.terms);
+                any_wet = true;
+                continue;
+            }
+            if hi < 0.0 {
+                continue;
+            }
+            for i in chunk.first_edge..chunk.end_edge {
+                let p = self.vertices[i];
+                let q = self.vertices[(i + 1) % n];
+                let (dp, dq) = (side(&p), side(&q));
+                match (dp >= 0.0, dq >= 0.0) {
+                    (true, true) => {
+                        add(self.edges[i]);
+                        any_wet = true;
+                    }
+                    (false, false) => {}
+                    (p_wet, _) => {
+                        let s = dp / (dp - dq);
+                        let x = [p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])];
+                        any_wet = true;
+                        if p_wet {
+                            add(edge_terms(p, x));
+                            last_exit = Some(x);
+                        } else {
+                            match last_exit {
+                                Some(e) => add(edge_terms(e, x)),
+                                None => first_entry = Some(x),
+                            }
+                            add(edge_terms(x, q));
+                        }
+                    }
+                }
+            }
+        }
+        if !any_wet {
+            return SectionIntegrals::default();
+        }
+        if let (Some(e), Some(f)) = (last_exit, first_entry) {
+            add(edge_terms(e, f));
+        }
+        SectionIntegrals {
+            area_m2: 0.5 * sum[0],
+            moment_y_m3: sum[1] / 6.0,
+            moment_z_m3: sum[2] / 6.0,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -167,7 +324,11 @@ mod tests {
         let t = 4.0;
         let b = 10.0;
         assert_relative_eq!(yc, b * b * alpha.tan() / (12.0 * t), epsilon = 1e-10);
-        assert_relative_eq!(zc, t / 2.0 + b * b * alpha.tan().powi(2) / (24.0 * t), epsilon = 1e-10);
+        assert_relative_eq!(
+            zc,
+            t / 2.0 + b * b * alpha.tan().powi(2) / (24.0 * t),
+            epsilon = 1e-10
+        );
     }
 
     #[test]
@@ -179,6 +340,50 @@ mod tests {
         let none = clip_integrals(&r, 0.0, 0.0, -1.0);
         assert_relative_eq!(none.area_m2, 0.0);
         assert!(none.centroid().is_none());
+    }
+
+    #[test]
+    fn inv_prepared_polygon_matches_direct_clip() {
+        // Random cut lines through a non-convex 40-vertex polygon (a wavy section):
+        // the chunked clip must equal the vertex-by-vertex clip to round-off.
+        let mut poly: Vec<[f64; 2]> = (0..20)
+            .map(|i| {
+                let z = f64::from(i) * 0.75;
+                [6.0 + 1.5 * (z * 1.3).sin(), z]
+            })
+            .collect();
+        let port: Vec<[f64; 2]> = poly.iter().rev().map(|p| [-p[0], p[1]]).collect();
+        poly.extend(port);
+        let prepared = PreparedPolygon::new(&poly);
+        let mut seed = 12345u64;
+        let mut uniform = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..2000 {
+            let angle = (uniform() - 0.5) * 2.4;
+            let (sa, ca) = f64::sin_cos(angle);
+            let c = uniform() * 18.0 - 2.0;
+            let (a, b) = (sa, -ca * (1.0 + 0.5 * (uniform() - 0.5)));
+            let direct = clip_integrals(&poly, a, b, c);
+            let fast = prepared.clip(a, b, c);
+            let scale = polygon_integrals(&poly).area_m2 * 10.0;
+            assert!(
+                (direct.area_m2 - fast.area_m2).abs() < 1e-12 * scale,
+                "{direct:?} {fast:?}"
+            );
+            assert!((direct.moment_y_m3 - fast.moment_y_m3).abs() < 1e-12 * scale * 10.0);
+            assert!((direct.moment_z_m3 - fast.moment_z_m3).abs() < 1e-12 * scale * 10.0);
+        }
+        // Fully wet and fully dry.
+        assert_relative_eq!(
+            prepared.clip(0.0, 0.0, 1.0).area_m2,
+            polygon_integrals(&poly).area_m2,
+            max_relative = 1e-13
+        );
+        assert_relative_eq!(prepared.clip(0.0, 0.0, -1.0).area_m2, 0.0);
     }
 
     #[test]

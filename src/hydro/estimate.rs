@@ -61,7 +61,11 @@ pub struct AddedMassEstimate {
 /// The estimate. `strips` are (body x, m; waterline beam, m; weight, m) of the hull
 /// stations at the design waterline.
 #[must_use]
-pub fn estimate_added_mass(p: &MainParticulars, strips: &[(f64, f64, f64)], rho_kg_m3: f64) -> AddedMassEstimate {
+pub fn estimate_added_mass(
+    p: &MainParticulars,
+    strips: &[(f64, f64, f64)],
+    rho_kg_m3: f64,
+) -> AddedMassEstimate {
     let (l, b, t, cb) = (p.lpp_m, p.beam_m, p.draught_m, p.block_coefficient);
     let k = std::f64::consts::PI * (t / l).powi(2);
     let q = 0.5 * rho_kg_m3;
@@ -101,9 +105,17 @@ mod tests {
             volume_m3: 1000.0,
         };
         let e = estimate_added_mass(&p, &[(5.0, 4.0, 10.0)], 1025.0);
-        assert_relative_eq!(e.a33_kg, 0.85 * 1025.0 * std::f64::consts::PI * 2.0 * 10.0, max_relative = 1e-12);
+        assert_relative_eq!(
+            e.a33_kg,
+            0.85 * 1025.0 * std::f64::consts::PI * 2.0 * 10.0,
+            max_relative = 1e-12
+        );
         assert_relative_eq!(e.a55_kg_m2, e.a33_kg * 25.0, max_relative = 1e-12);
-        assert_relative_eq!(e.a11_kg, 2.7 * 1025.0 * 1000f64.powf(5.0 / 3.0) / 1.0e4, max_relative = 1e-12);
+        assert_relative_eq!(
+            e.a11_kg,
+            2.7 * 1025.0 * 1000f64.powf(5.0 / 3.0) / 1.0e4,
+            max_relative = 1e-12
+        );
         assert!(e.a22_kg > 0.0 && e.a66_kg_m2 > 0.0);
     }
 }

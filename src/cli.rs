@@ -1,0 +1,69 @@
+//! The command line (clap only; the work is in [`crate::commands`]).
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+/// rollrisk: a seakeeping risk engine. Unified manoeuvring and seakeeping simulation of a
+/// ship in six degrees of freedom (Laidyn-type), hydrostatics and, in later versions,
+/// Monte Carlo roll-exceedance studies.
+#[derive(Debug, Parser)]
+#[command(name = "rollrisk", version, about, long_about = None, propagate_version = true)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run one simulation and write its time series and summary.
+    ///
+    /// Reads a run file (which names a ship file), integrates the 6-DOF motion with RK4
+    /// and writes DIR/timeseries.parquet and DIR/summary.json. Nothing is written when
+    /// the input is invalid.
+    ///
+    /// Example:
+    ///   rollrisk simulate configs/ropax_turning_calm.toml --out results/turning
+    #[command(verbatim_doc_comment)]
+    Simulate {
+        /// The run file (TOML).
+        run: PathBuf,
+        /// Output folder, created if needed (default: results/<run file stem>).
+        #[arg(long, short, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Print nothing but errors and warnings.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// Print the hydrostatics and the GZ curve of a ship.
+    ///
+    /// Floats the ship at its equilibrium for the configured displacement and centre of
+    /// gravity (free trim) and prints volume, centres, metacentric heights, waterplane,
+    /// wetted surface and the GZ curve from 0° to 60° by 5° at constant displacement with
+    /// free sinkage and trim.
+    ///
+    /// Example:
+    ///   rollrisk hydrostatics configs/ropax.toml --json
+    #[command(verbatim_doc_comment)]
+    Hydrostatics {
+        /// The ship file (TOML).
+        ship: PathBuf,
+        /// Write JSON on stdout instead of a table (keys volume_m3, lcb_m, kb_m, km_t_m,
+        /// gm_t_m, bm_l_m, awp_m2, wetted_surface_m2, gz).
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn cli_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+}
