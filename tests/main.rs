@@ -1,1 +1,6 @@
+//! One integration-test binary (faster to build than one per file).
+
+mod common;
+mod invariants;
+mod reference;
 mod reference_hydrostatics;
