@@ -30,7 +30,7 @@ pub enum Command {
     Simulate {
         /// The run file (TOML).
         run: PathBuf,
-        /// Output folder, created if needed (default: results/<run file stem>).
+        /// Output folder, created if needed (default: `results/<run file stem>`).
         #[arg(long, short, value_name = "DIR")]
         out: Option<PathBuf>,
         /// Print nothing but errors and warnings.

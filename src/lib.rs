@@ -46,6 +46,8 @@ pub mod interp;
 pub mod io;
 /// The assembled ship model.
 pub mod ship;
+/// The integrated state (η, ν) of the rigid ship.
+pub mod state;
 /// Statistics of time series: turning-circle, zig-zag and roll-decay metrics, roll statistics.
 pub mod stats;
 /// Physical constants and unit conversions.

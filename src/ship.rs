@@ -7,7 +7,6 @@ use nalgebra::{Matrix3, Matrix6, Vector3};
 
 use crate::config::ship::{ResistanceConfig, ShipConfig};
 use crate::dynamics::mass_matrix::MassMatrix;
-use crate::dynamics::state::State;
 use crate::error::{ConfigError, HydrostaticsError, SimError};
 use crate::forces::calm_water::CalmWaterForces;
 use crate::forces::hydrostatic::HydrostaticForce;
@@ -21,6 +20,7 @@ use crate::hull::Hull;
 use crate::hull::hydrostatics::{FloatingPosition, FormCoefficients, Hydrostatics};
 use crate::hull::offsets::read_offsets;
 use crate::hydro::estimate::{MainParticulars, ROLL_ADDED_FRACTION, estimate_added_mass};
+use crate::state::State;
 
 /// The calm-water floating position of the CG found from the force model itself.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]

@@ -4,8 +4,8 @@ use rollrisk::config::run::Manoeuvre;
 use rollrisk::control::manoeuvre::ManoeuvreController;
 use rollrisk::control::steering::SteeringGear;
 use rollrisk::dynamics::simulate::{RunEnd, Simulator};
-use rollrisk::dynamics::state::State;
 use rollrisk::hull::equilibrium::equilibrium;
+use rollrisk::state::State;
 
 use crate::common::{prepare_inline, ropax};
 

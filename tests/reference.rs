@@ -1,11 +1,11 @@
 //! The simulator against external references: the model test's roll period, the
 //! configured damping, published turning-circle ranges and the hydrostatic tables.
 
-use rollrisk::dynamics::state::State;
 use rollrisk::forces::{Actuators, ForceModel};
 use rollrisk::frames::{down_in_body, rotation_body_to_earth};
 use rollrisk::hull::gz::gz_curve;
 use rollrisk::hull::hydrostatics::{FloatingPosition, Hydrostatics};
+use rollrisk::state::State;
 
 use crate::common::{prepare_inline, ropax, run_config};
 

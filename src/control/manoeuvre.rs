@@ -12,8 +12,8 @@
 use crate::config::run::{Manoeuvre, Side};
 use crate::control::steering::SteeringGear;
 use crate::dynamics::simulate::Controller;
-use crate::dynamics::state::State;
 use crate::forces::Actuators;
+use crate::state::State;
 
 /// A controller for one of the standard manoeuvres.
 #[derive(Clone, Debug)]

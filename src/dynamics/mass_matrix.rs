@@ -24,7 +24,7 @@ pub struct MassMatrix {
     pub mass_kg: f64,
     /// Inertia tensor about the CG, body axes, kg·m².
     pub inertia_kg_m2: Matrix3<f64>,
-    /// Added mass A (constant, e.g. a∞), indexed [influenced][radiating].
+    /// Added mass A (constant, e.g. a∞), indexed \[influenced\]\[radiating\].
     pub added: Matrix6<f64>,
     /// M = M_RB + A.
     pub total: Matrix6<f64>,

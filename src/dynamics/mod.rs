@@ -7,4 +7,3 @@ pub mod mass_matrix;
 pub mod record;
 pub mod rk4;
 pub mod simulate;
-pub mod state;

@@ -1,7 +1,7 @@
 //! Recording a run as columns, preallocated so that the time loop does not allocate.
 
-use crate::dynamics::state::State;
 use crate::forces::Actuators;
+use crate::state::State;
 use crate::units::m_s_to_knots;
 
 /// The sampled time series of one run, SI units (angles in rad).

@@ -7,8 +7,8 @@
 
 use crate::dynamics::mass_matrix::MassMatrix;
 use crate::dynamics::rk4::Rk4;
-use crate::dynamics::state::State;
 use crate::forces::{Actuators, ForceModel};
+use crate::state::State;
 
 /// Sets the actuators from the time and the state at the start of a step.
 pub trait Controller {

@@ -9,7 +9,7 @@ use super::resistance::Resistance;
 use super::roll_damping::Damping;
 use super::rudder::Rudder;
 use super::{Actuators, Force6, ForceModel};
-use crate::dynamics::state::State;
+use crate::state::State;
 
 /// The calm-water force model.
 #[derive(Clone, Debug)]

@@ -22,10 +22,10 @@
 use nalgebra::Vector3;
 
 use super::{Actuators, Force6, ForceModel};
-use crate::dynamics::state::State;
 use crate::frames::down_in_body;
 use crate::hull::Hull;
 use crate::hull::section::PreparedPolygon;
+use crate::state::State;
 
 /// One section in body coordinates.
 #[derive(Clone, Debug)]

@@ -1,9 +1,9 @@
-//! Force models. Each contribution returns a body-frame [`Force6`] about the centre of
+//! Force models. Each contribution returns a body-frame [`Force6`](crate::forces::Force6) about the centre of
 //! gravity; the integrator sums them and never needs to know which exist.
 //!
 //! Models are plain structs of parameters (one per file) behind the small
-//! [`ForceModel`] trait; the hot loop combines concrete types
-//! ([`calm_water::CalmWaterForces`]) rather than boxed trait objects.
+//! [`ForceModel`](crate::forces::ForceModel) trait; the hot loop combines concrete types
+//! ([`CalmWaterForces`](crate::forces::calm_water::CalmWaterForces)) rather than boxed trait objects.
 
 pub mod calm_water;
 pub mod hydrostatic;
@@ -17,7 +17,7 @@ use std::ops::{Add, AddAssign, Mul, Neg, Sub};
 
 use nalgebra::{Vector3, Vector6};
 
-use crate::dynamics::state::State;
+use crate::state::State;
 
 /// A generalised force in the body frame about the centre of gravity.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

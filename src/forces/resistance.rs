@@ -11,8 +11,8 @@
 //! - ITTC Recommended Procedure 7.5-02-02-01 (resistance test), ITTC-1957 line.
 
 use super::{Actuators, Force6, ForceModel};
-use crate::dynamics::state::State;
 use crate::interp::interp_clamped;
+use crate::state::State;
 
 /// The lowest Reynolds number used in the ITTC-57 line: below it (a ship almost at
 /// rest) the formula is outside its range, and the resistance is negligible anyway.

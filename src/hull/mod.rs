@@ -1,7 +1,7 @@
 //! Hull geometry: offsets, closed section polygons, hydrostatics and mass properties.
 //!
 //! Hull data are in the offsets convention (x from the AP forward, z up from the
-//! baseline, half breadths). A [`Hull`] turns each station into a closed polygon: the
+//! baseline, half breadths). A [`Hull`](crate::hull::Hull) turns each station into a closed polygon: the
 //! starboard side from the keel up to the weather-tight closing height, a flat deck
 //! across, the port side back down. Integrating a quantity along the ship uses the
 //! trapezoidal rule over the given stations, the same rule as the reference
