@@ -93,3 +93,67 @@ impl Controller for ManoeuvreController {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn gear() -> SteeringGear {
+        SteeringGear {
+            angle_rad: 0.0,
+            max_angle_rad: 35f64.to_radians(),
+            max_rate_rad_s: 1000.0,
+        }
+    }
+
+    fn with_yaw(yaw_deg: f64, r_rad_s: f64) -> State {
+        let mut s = State::default();
+        s.eta[5] = yaw_deg.to_radians();
+        s.nu[5] = r_rad_s;
+        s
+    }
+
+    #[test]
+    fn autopilot_steers_back_towards_the_reference() {
+        let m = Manoeuvre::CourseKeeping {
+            kp: 2.0,
+            kd_s: 20.0,
+        };
+        let mut c = ManoeuvreController::new(m, gear(), 2.0, 0.0);
+        // Bow 5° to starboard of the course: rudder to port (negative), 2 × 5° = 10°.
+        let a = c.actuators(0.0, 0.05, &with_yaw(5.0, 0.0));
+        assert!((a.rudder_rad.to_degrees() + 10.0).abs() < 1e-9);
+        assert!((a.propeller_rps - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn zigzag_reverses_at_the_check_headings() {
+        let m = Manoeuvre::Zigzag {
+            rudder_rad: 10f64.to_radians(),
+            heading_change_rad: 10f64.to_radians(),
+            side: Side::Starboard,
+            execute_s: 5.0,
+        };
+        let mut c = ManoeuvreController::new(m, gear(), 0.0, 0.0);
+        assert!(c.actuators(1.0, 0.05, &with_yaw(0.0, 0.0)).rudder_rad.abs() < 1e-12);
+        assert!(c.actuators(6.0, 0.05, &with_yaw(3.0, 0.0)).rudder_rad > 0.0);
+        assert!(c.actuators(7.0, 0.05, &with_yaw(10.0, 0.0)).rudder_rad < 0.0);
+        assert!(c.actuators(8.0, 0.05, &with_yaw(0.0, 0.0)).rudder_rad < 0.0);
+        assert!(c.actuators(9.0, 0.05, &with_yaw(-10.0, 0.0)).rudder_rad > 0.0);
+    }
+
+    #[test]
+    fn turning_circle_port_is_negative_after_execute() {
+        let m = Manoeuvre::TurningCircle {
+            rudder_rad: 35f64.to_radians(),
+            side: Side::Port,
+            execute_s: 10.0,
+        };
+        let mut c = ManoeuvreController::new(m, gear(), 0.0, 0.0);
+        assert!(c.actuators(9.0, 0.05, &with_yaw(0.0, 0.0)).rudder_rad.abs() < 1e-12);
+        assert!(
+            (c.actuators(10.0, 0.05, &with_yaw(0.0, 0.0)).rudder_rad + 35f64.to_radians()).abs()
+                < 1e-12
+        );
+    }
+}
