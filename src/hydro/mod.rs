@@ -1,4 +1,5 @@
-//! Hydrodynamic coefficients. Until the frequency-domain hydrodynamics land, this holds
-//! the documented estimate of the constant added-mass matrix.
+//! Hydrodynamic coefficients: the common frequency-domain data type, and the documented
+//! estimate of the constant added-mass matrix used until a∞ comes from the data.
 
+pub mod coefficients;
 pub mod estimate;
