@@ -80,6 +80,15 @@ pub enum HydrostaticsError {
     NotConverged(String),
 }
 
+/// A failure of the frequency-domain hydrodynamics (kernels, strip theory).
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum HydroError {
+    /// The retardation-kernel computation cannot proceed.
+    #[error("retardation kernels: {0}")]
+    Kernel(String),
+}
+
 /// A failure during a time-domain simulation. Such a run is recorded, not fatal to a batch.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]

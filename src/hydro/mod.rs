@@ -3,3 +3,4 @@
 
 pub mod coefficients;
 pub mod estimate;
+pub mod retardation;
