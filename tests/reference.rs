@@ -71,50 +71,21 @@ fn inv_port_and_starboard_turns_are_mirror_images() {
     let ps =
         rollrisk::commands::simulate::execute(&prepare_inline(dir.path(), &body("port"))).recording;
     assert_eq!(sb.len(), ps.len());
-    for (k, mirror) in [
-        (0, 1.0),
-        (1, -1.0),
-        (2, 1.0),
-        (3, -1.0),
-        (4, 1.0),
-        (5, -1.0),
-    ] {
-        let range = sb
-            .eta
-            .iter()
-            .map(|e| e[k].abs())
-            .fold(0.0, f64::max)
-            .max(1e-6);
-        let worst = sb
-            .eta
-            .iter()
-            .zip(&ps.eta)
-            .map(|(a, b)| (a[k] - mirror * b[k]).abs())
-            .fold(0.0, f64::max);
-        assert!(worst <= 1e-9 * range, "eta[{k}]: {worst} of {range}");
-    }
-    for (k, mirror) in [
-        (0, 1.0),
-        (1, -1.0),
-        (2, 1.0),
-        (3, -1.0),
-        (4, 1.0),
-        (5, -1.0),
-    ] {
-        let range = sb
-            .nu
-            .iter()
-            .map(|e| e[k].abs())
-            .fold(0.0, f64::max)
-            .max(1e-9);
-        let worst = sb
-            .nu
-            .iter()
-            .zip(&ps.nu)
-            .map(|(a, b)| (a[k] - mirror * b[k]).abs())
-            .fold(0.0, f64::max);
-        assert!(worst <= 1e-9 * range, "nu[{k}]: {worst} of {range}");
-    }
+    // Mirror signs of (X, Y, Z, φ, θ, ψ) and of (u, v, w, p, q, r).
+    let mirror = [1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
+    let check = |name: &str, a: &[[f64; 6]], b: &[[f64; 6]]| {
+        for (k, sign) in mirror.iter().enumerate() {
+            let range = a.iter().map(|e| e[k].abs()).fold(0.0, f64::max).max(1e-9);
+            let worst = a
+                .iter()
+                .zip(b)
+                .map(|(x, y)| (x[k] - sign * y[k]).abs())
+                .fold(0.0, f64::max);
+            assert!(worst <= 1e-9 * range, "{name}[{k}]: {worst} of {range}");
+        }
+    };
+    check("eta", &sb.eta, &ps.eta);
+    check("nu", &sb.nu, &ps.nu);
     let y_max = sb.eta.iter().map(|e| e[1].abs()).fold(0.0, f64::max);
     assert!(y_max > 100.0, "the turn must actually turn");
 }
