@@ -216,13 +216,17 @@ impl RunConfig {
                 ));
             }
         };
-        let execute_s = c.in_closed(
-            &key("execute_s"),
-            m.execute_s.unwrap_or(60.0),
-            0.0,
-            duration_s,
-            "s (within the run)",
-        )?;
+        // Checked only for the manoeuvres that use it: the default 60 s must not reject a
+        // free or roll-decay run shorter than that.
+        let execute_s = || {
+            c.in_closed(
+                &key("execute_s"),
+                m.execute_s.unwrap_or(60.0),
+                0.0,
+                duration_s,
+                "s (within the run)",
+            )
+        };
         let max_rudder_deg = ship.rudder_max_rad.to_degrees();
         let rudder = |default: f64| -> Result<f64, ConfigError> {
             Ok(c.in_open_closed(
@@ -250,7 +254,7 @@ impl RunConfig {
             "turning_circle" => Manoeuvre::TurningCircle {
                 rudder_rad: rudder(35.0)?,
                 side,
-                execute_s,
+                execute_s: execute_s()?,
             },
             "zigzag" => {
                 let zz = c.in_open_closed(
@@ -264,7 +268,7 @@ impl RunConfig {
                     rudder_rad: rudder(zz)?,
                     heading_change_rad: zz.to_radians(),
                     side,
-                    execute_s,
+                    execute_s: execute_s()?,
                 }
             }
             "course_keeping" => Manoeuvre::CourseKeeping {
