@@ -27,6 +27,9 @@ use crate::units::m_s_to_knots;
 /// small-amplitude damping ratio, rad (3°: the linear range of roll damping).
 pub const SMALL_ROLL_AMPLITUDE_RAD: f64 = 3.0 * std::f64::consts::PI / 180.0;
 
+/// The most output rows reserved before a run starts (about 120 MB of recording).
+const MAX_PREALLOCATED_SAMPLES: usize = 1 << 20;
+
 /// Everything a run needs, checked.
 #[derive(Clone, Debug)]
 pub struct Prepared {
@@ -143,7 +146,11 @@ pub fn execute(p: &Prepared) -> Outcome {
         .ship
         .initial_state(cfg.speed_m_s, cfg.heading_rad, initial_roll);
     let every = cfg.output_every_steps;
-    let samples = (cfg.duration_s / cfg.dt_s / every as f64).ceil() as usize + 2;
+    // A capacity hint only, capped so that a very long run with fine output does not
+    // ask for all its memory up front; the recording grows past it if it must.
+    let samples = ((cfg.duration_s / cfg.dt_s / every as f64).ceil() as usize)
+        .saturating_add(2)
+        .min(MAX_PREALLOCATED_SAMPLES);
     let mut recording = Recording::with_capacity(samples);
     let mut step: u64 = 0;
     let end = p

@@ -142,6 +142,11 @@ pub struct RunConfig {
 /// The longest run accepted, s (one week): a longer one is a typo.
 const MAX_DURATION_S: f64 = 604_800.0;
 
+/// The shortest time step accepted, s (0.1 ms). The fastest rigid-body mode of a ship
+/// (heave, a few seconds) needs nothing near it, and a smaller step makes the step count
+/// of a long run overflow (a 1e-300 s step would never finish).
+const MIN_DT_S: f64 = 1.0e-4;
+
 impl RunConfig {
     /// Read and validate a run file and the ship file it names.
     ///
@@ -162,7 +167,7 @@ impl RunConfig {
         let ship = ShipConfig::from_file(&ship_path)?;
         let duration_s =
             c.in_open_closed("duration_s", raw.duration_s, 0.0, MAX_DURATION_S, "s")?;
-        let dt_s = c.in_open_closed("dt_s", raw.dt_s.unwrap_or(0.05), 0.0, 1.0, "s")?;
+        let dt_s = c.in_closed("dt_s", raw.dt_s.unwrap_or(0.05), MIN_DT_S, 1.0, "s")?;
         let out = c.in_closed(
             "output_interval_s",
             raw.output_interval_s.unwrap_or(0.5),
