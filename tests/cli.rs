@@ -1,0 +1,658 @@
+//! The `rollrisk` binary end to end: exit codes, error messages and output files.
+//!
+//! Every test copies the repository's RoPax configs (ship file, offsets CSV, run files)
+//! into its own temporary folder, edits the copy, runs the binary and checks what a user
+//! sees. The rule for bad input (issue 2, and style.md "Errors and config") is: exit
+//! code 2, exactly one line on stderr naming the file, the key (or the CSV line and
+//! column) and the allowed range, and no partial output (`--out` is not created, stdout
+//! is empty). A ship with GM ≤ 0 is allowed but warned about. The simulate runs are cut
+//! to a few hundred seconds of ship time (a fraction of a second each).
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use approx::assert_abs_diff_eq;
+use assert_cmd::Command;
+use rollrisk::io::parquet::{read_parquet, read_parquet_f64_column};
+use tempfile::TempDir;
+
+/// The repository's configs.
+const CONFIGS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/configs");
+
+/// Longest any single invocation may take before the test fails instead of hanging, s.
+const TIMEOUT_S: u64 = 60;
+
+/// Columns `simulate` must write to `timeseries.parquet`.
+const TIMESERIES_COLUMNS: [&str; 17] = [
+    "t_s",
+    "x_m",
+    "y_m",
+    "z_m",
+    "roll_deg",
+    "pitch_deg",
+    "yaw_deg",
+    "u_m_s",
+    "v_m_s",
+    "w_m_s",
+    "p_deg_s",
+    "q_deg_s",
+    "r_deg_s",
+    "rudder_deg",
+    "rpm",
+    "speed_kn",
+    "drift_deg",
+];
+
+fn rollrisk() -> Command {
+    let mut cmd = assert_cmd::cargo::cargo_bin_cmd!("rollrisk");
+    cmd.timeout(Duration::from_secs(TIMEOUT_S));
+    cmd
+}
+
+fn config_text(name: &str) -> String {
+    let path = Path::new(CONFIGS).join(name);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// `text` with the single occurrence of `from` replaced by `to`.
+fn edit(text: &str, from: &str, to: &str) -> String {
+    assert_eq!(
+        text.matches(from).count(),
+        1,
+        "`{from}` must occur exactly once in the config being edited"
+    );
+    text.replacen(from, to, 1)
+}
+
+/// 1-based line of the first line of `text` containing `needle`.
+fn line_containing(text: &str, needle: &str) -> usize {
+    text.lines()
+        .position(|l| l.contains(needle))
+        .unwrap_or_else(|| panic!("no line contains `{needle}`"))
+        + 1
+}
+
+/// What one invocation printed.
+struct Run {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+}
+
+impl Run {
+    fn of(cmd: &mut Command) -> Run {
+        let out = cmd.output().expect("rollrisk could not be started");
+        Run {
+            code: out.status.code(),
+            stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+            stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+        }
+    }
+
+    /// Exit 2, one stderr line `rollrisk: error: …` containing every needle, no stdout.
+    fn assert_rejected(&self, needles: &[&str]) {
+        assert_eq!(self.code, Some(2), "exit code; stderr:\n{}", self.stderr);
+        let lines: Vec<&str> = self.stderr.lines().collect();
+        assert_eq!(
+            lines.len(),
+            1,
+            "exactly one stderr line, got:\n{}",
+            self.stderr
+        );
+        let line = lines[0];
+        assert!(line.starts_with("rollrisk: error: "), "{line}");
+        for needle in needles {
+            assert!(line.contains(needle), "`{needle}` missing from: {line}");
+        }
+        assert!(!line.contains("panicked"), "{line}");
+        assert_eq!(self.stdout, "", "no partial output on stdout");
+    }
+}
+
+/// A temporary folder with copies of the RoPax ship file (`ropax.toml`), its offsets
+/// (`hulls/ropax_offsets.csv`) and, once written, a run file (`run.toml`).
+struct Case {
+    dir: TempDir,
+}
+
+impl Case {
+    /// The configs as in the repository.
+    fn new() -> Case {
+        let dir = tempfile::tempdir().expect("temporary folder");
+        std::fs::create_dir(dir.path().join("hulls")).expect("hulls folder");
+        let case = Case { dir };
+        case.write_ship(&config_text("ropax.toml"));
+        case.write_csv(&config_text("hulls/ropax_offsets.csv"));
+        case
+    }
+
+    fn path(&self, name: &str) -> PathBuf {
+        self.dir.path().join(name)
+    }
+
+    fn ship(&self) -> PathBuf {
+        self.path("ropax.toml")
+    }
+
+    fn csv(&self) -> PathBuf {
+        self.path("hulls/ropax_offsets.csv")
+    }
+
+    fn run_file(&self) -> PathBuf {
+        self.path("run.toml")
+    }
+
+    fn out_dir(&self) -> PathBuf {
+        self.path("out")
+    }
+
+    fn write(&self, path: &Path, text: &str) {
+        std::fs::write(path, text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    }
+
+    fn write_ship(&self, text: &str) {
+        self.write(&self.ship(), text);
+    }
+
+    fn write_csv(&self, text: &str) {
+        self.write(&self.csv(), text);
+    }
+
+    fn write_run(&self, text: &str) {
+        self.write(&self.run_file(), text);
+    }
+
+    /// The repository's run file `name` (its `ship = "ropax.toml"` points at our copy)
+    /// with `duration_s` cut to `duration_s`.
+    fn write_run_from(&self, name: &str, duration_s: f64) -> String {
+        let text = config_text(name);
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("duration_s"))
+            .expect("run file has duration_s");
+        let text = edit(&text, line, &format!("duration_s = {duration_s:?}"));
+        self.write_run(&text);
+        text
+    }
+
+    /// A short turning circle (200 s), the default run file of the error tests.
+    fn write_short_run(&self) -> String {
+        self.write_run_from("ropax_turning_calm.toml", 200.0)
+    }
+
+    fn simulate(&self) -> Run {
+        Run::of(
+            rollrisk()
+                .arg("simulate")
+                .arg(self.run_file())
+                .arg("--out")
+                .arg(self.out_dir()),
+        )
+    }
+
+    fn hydrostatics(&self, json: bool) -> Run {
+        let mut cmd = rollrisk();
+        cmd.arg("hydrostatics").arg(self.ship());
+        if json {
+            cmd.arg("--json");
+        }
+        Run::of(&mut cmd)
+    }
+
+    /// `simulate` with the short run is rejected with `needles`, nothing is written.
+    fn assert_simulate_rejected(&self, needles: &[&str]) {
+        self.simulate().assert_rejected(needles);
+        assert!(
+            !self.out_dir().exists(),
+            "{} must not be created for bad input",
+            self.out_dir().display()
+        );
+    }
+
+    /// A bad ship file: both `simulate` (short run) and `hydrostatics` reject it.
+    fn assert_ship_rejected(&self, needles: &[&str]) {
+        self.write_short_run();
+        self.assert_simulate_rejected(needles);
+        self.hydrostatics(false).assert_rejected(needles);
+    }
+
+    fn summary(&self) -> serde_json::Value {
+        let path = self.out_dir().join("summary.json");
+        let text =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    }
+}
+
+fn display(path: &Path) -> String {
+    path.display().to_string()
+}
+
+#[test]
+fn issue_2_bad_input_unknown_ship_key() {
+    let case = Case::new();
+    let text = edit(
+        &config_text("ropax.toml"),
+        "draught_m = 6.1\n",
+        "draught_m = 6.1\ndraught_mm = 6.1\n",
+    );
+    case.write_ship(&text);
+    let line = format!("line {}", line_containing(&text, "draught_mm"));
+    // The allowed range of a key is the list of keys the table accepts.
+    case.assert_ship_rejected(&[
+        &display(&case.ship()),
+        &line,
+        "key `hull.draught_mm`",
+        "unknown field `draught_mm`",
+        "expected one of",
+        "`draught_m`",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_unknown_run_key() {
+    let case = Case::new();
+    let text = edit(
+        &case.write_short_run(),
+        "rudder_deg = 35.0\n",
+        "rudder_angle_deg = 35.0\n",
+    );
+    case.write_run(&text);
+    let line = format!("line {}", line_containing(&text, "rudder_angle_deg"));
+    case.assert_simulate_rejected(&[
+        &display(&case.run_file()),
+        &line,
+        "key `manoeuvre.rudder_angle_deg`",
+        "expected one of",
+        "`rudder_deg`",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_negative_draught() {
+    let case = Case::new();
+    case.write_ship(&edit(
+        &config_text("ropax.toml"),
+        "draught_m = 6.1\n",
+        "draught_m = -1.0\n",
+    ));
+    case.assert_ship_rejected(&[
+        &display(&case.ship()),
+        "key `hull.draught_m` = -1",
+        "must be in (0, 15] m",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_missing_offsets_file() {
+    let case = Case::new();
+    case.write_ship(&edit(
+        &config_text("ropax.toml"),
+        "offsets = \"hulls/ropax_offsets.csv\"",
+        "offsets = \"nope.csv\"",
+    ));
+    case.assert_ship_rejected(&[
+        &display(&case.ship()),
+        "key `hull.offsets` = \"nope.csv\"",
+        "must be a readable offsets CSV relative to the ship file",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_offsets_nan_half_breadth() {
+    let case = Case::new();
+    let csv = config_text("hulls/ropax_offsets.csv");
+    // Line 10 (the header is line 1): a point of the aftmost station, breadth > 0.
+    let line = 10;
+    let mut lines: Vec<String> = csv.lines().map(str::to_string).collect();
+    let row = &mut lines[line - 1];
+    let comma = row.rfind(',').expect("three columns");
+    row.replace_range(comma + 1.., "NaN");
+    case.write_csv(&(lines.join("\n") + "\n"));
+    case.assert_ship_rejected(&[
+        &display(&case.csv()),
+        &format!("line {line}, column `half_breadth_m` = NaN"),
+        "must be a finite number",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_offsets_station_out_of_order() {
+    let case = Case::new();
+    let csv = config_text("hulls/ropax_offsets.csv");
+    let mut lines: Vec<String> = csv.lines().map(str::to_string).collect();
+    let x = |l: &str| l.split(',').next().unwrap_or("").to_string();
+    // The first row of the sixth station gets an x aft of every station before it.
+    let starts: Vec<usize> = (1..lines.len())
+        .filter(|&i| i == 1 || x(&lines[i]) != x(&lines[i - 1]))
+        .collect();
+    let i = starts[5];
+    let previous_x = x(&lines[i - 1]);
+    let rest = lines[i][x(&lines[i]).len()..].to_string();
+    lines[i] = format!("-10.0000{rest}");
+    case.write_csv(&(lines.join("\n") + "\n"));
+    let previous: f64 = previous_x.parse().expect("a number");
+    case.assert_ship_rejected(&[
+        &display(&case.csv()),
+        &format!("line {}, column `x_m` = -10", i + 1),
+        &format!("must be > {previous} (stations in increasing x)"),
+    ]);
+}
+
+/// Every stderr line is a warning naming the ship file and a key; one of them is about
+/// `mass.kg_m` and gives the range of KG for a stable ship.
+fn assert_gm_warnings(stderr: &str, ship: &Path) {
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert!(!lines.is_empty() && lines.len() <= 2, "{stderr}");
+    let prefix = format!("rollrisk: warning: {}: key `", ship.display());
+    for line in &lines {
+        assert!(line.starts_with(&prefix), "{line}");
+    }
+    let kg = lines
+        .iter()
+        .find(|l| l.contains("key `mass.kg_m` = 13.5"))
+        .unwrap_or_else(|| panic!("no warning about mass.kg_m in:\n{stderr}"));
+    assert!(kg.contains("GM = -"), "{kg}");
+    assert!(
+        kg.contains("the allowed range for a stable ship is kg_m < "),
+        "{kg}"
+    );
+}
+
+#[test]
+fn issue_2_bad_input_negative_gm_is_warned_not_rejected() {
+    let case = Case::new();
+    case.write_ship(&edit(
+        &config_text("ropax.toml"),
+        "kg_m = 10.9\n",
+        "kg_m = 13.5\n",
+    ));
+
+    let hydro = case.hydrostatics(false);
+    assert_eq!(hydro.code, Some(0), "{}", hydro.stderr);
+    assert!(hydro.stdout.contains("GZ"), "{}", hydro.stdout);
+    assert_gm_warnings(&hydro.stderr, &case.ship());
+
+    case.write_run("ship = \"ropax.toml\"\nduration_s = 20.0\n\n[manoeuvre]\ntype = \"free\"\n");
+    let sim = case.simulate();
+    assert_eq!(sim.code, Some(0), "{}", sim.stderr);
+    assert_gm_warnings(&sim.stderr, &case.ship());
+    assert!(case.out_dir().join("timeseries.parquet").is_file());
+    let summary = case.summary();
+    let warnings = summary["warnings"].as_array().expect("warnings list");
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.as_str().is_some_and(|w| w.contains("mass.kg_m"))),
+        "{warnings:?}"
+    );
+}
+
+#[test]
+fn issue_2_bad_input_missing_ship_file() {
+    let case = Case::new();
+    let text = edit(
+        &case.write_short_run(),
+        "ship = \"ropax.toml\"",
+        "ship = \"missing.toml\"",
+    );
+    case.write_run(&text);
+    case.assert_simulate_rejected(&[
+        &display(&case.run_file()),
+        "key `ship` = \"missing.toml\"",
+        "must be an existing ship file (path relative to the run file)",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_zero_time_step() {
+    let case = Case::new();
+    let text = edit(&case.write_short_run(), "dt_s = 0.05\n", "dt_s = 0\n");
+    case.write_run(&text);
+    case.assert_simulate_rejected(&[
+        &display(&case.run_file()),
+        "key `dt_s` = 0",
+        "must be in [0.0001, 1] s",
+    ]);
+}
+
+/// Regression: a denormal-small step used to overflow the sample count (a panic) and
+/// would otherwise never have finished.
+#[test]
+fn issue_2_bad_input_tiny_time_step() {
+    let case = Case::new();
+    let text = edit(&case.write_short_run(), "dt_s = 0.05\n", "dt_s = 1e-300\n");
+    case.write_run(&text);
+    case.assert_simulate_rejected(&[
+        &display(&case.run_file()),
+        "key `dt_s` = 0.000",
+        "must be in [0.0001, 1] s",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_unknown_manoeuvre_type() {
+    let case = Case::new();
+    let text = edit(
+        &case.write_short_run(),
+        "type = \"turning_circle\"",
+        "type = \"spiral\"",
+    );
+    case.write_run(&text);
+    case.assert_simulate_rejected(&[
+        &display(&case.run_file()),
+        "key `manoeuvre.type` = \"spiral\"",
+        "must be one of \"free\", \"roll_decay\", \"turning_circle\", \"zigzag\", \"course_keeping\"",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_rudder_above_limit() {
+    let case = Case::new();
+    let text = edit(
+        &case.write_short_run(),
+        "rudder_deg = 35.0\n",
+        "rudder_deg = 40.0\n",
+    );
+    case.write_run(&text);
+    case.assert_simulate_rejected(&[
+        &display(&case.run_file()),
+        "key `manoeuvre.rudder_deg` = 40",
+        "must be in (0, 35] degrees (the ship's rudder limit)",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_three_propellers() {
+    let case = Case::new();
+    case.write_ship(&edit(
+        &config_text("ropax.toml"),
+        "[propellers]\ncount = 2\n",
+        "[propellers]\ncount = 3\n",
+    ));
+    case.assert_ship_rejected(&[
+        &display(&case.ship()),
+        "key `propellers.count` = 3",
+        "must be 1 or 2",
+    ]);
+}
+
+#[test]
+fn issue_2_bad_input_toml_syntax_error() {
+    // In the ship file: an unclosed table header.
+    let case = Case::new();
+    let ship = edit(&config_text("ropax.toml"), "[mass]\n", "[mass\n");
+    case.write_ship(&ship);
+    let line = format!(": line {}: ", line_containing(&ship, "[mass"));
+    case.assert_ship_rejected(&[&display(&case.ship()), &line]);
+
+    // In the run file: a doubled `=`.
+    let case = Case::new();
+    let run = edit(&case.write_short_run(), "dt_s = 0.05\n", "dt_s = = 0.05\n");
+    case.write_run(&run);
+    let line = format!(": line {}: ", line_containing(&run, "dt_s = ="));
+    case.assert_simulate_rejected(&[&display(&case.run_file()), &line]);
+}
+
+/// Regression: the default rudder execute (60 s) was checked against the duration of
+/// every run, so a free or roll-decay run shorter than 60 s was rejected for a key it
+/// does not use.
+#[test]
+fn issue_2_short_free_and_decay_runs_need_no_execute_time() {
+    let case = Case::new();
+    for kind in ["free", "roll_decay"] {
+        case.write_run(&format!(
+            "ship = \"ropax.toml\"\nduration_s = 20.0\n\n[manoeuvre]\ntype = \"{kind}\"\n"
+        ));
+        let sim = case.simulate();
+        assert_eq!(sim.code, Some(0), "{kind}: {}", sim.stderr);
+        assert_eq!(sim.stderr, "", "{kind}");
+        assert_eq!(case.summary()["end"], "completed", "{kind}");
+    }
+    // A manoeuvre that uses it still has it checked.
+    case.write_run(
+        "ship = \"ropax.toml\"\nduration_s = 20.0\n\n[manoeuvre]\ntype = \"turning_circle\"\nspeed_kn = 16.5\n",
+    );
+    case.simulate().assert_rejected(&[
+        &display(&case.run_file()),
+        "key `manoeuvre.execute_s` = 60",
+        "must be in [0, 20] s (within the run)",
+    ]);
+}
+
+#[test]
+fn simulate_turning_circle_writes_timeseries_and_summary() {
+    let case = Case::new();
+    case.write_short_run();
+    let sim = case.simulate();
+    assert_eq!(sim.code, Some(0), "{}", sim.stderr);
+    assert_eq!(sim.stderr, "");
+    assert!(
+        sim.stdout.contains("turning_circle: completed"),
+        "{}",
+        sim.stdout
+    );
+
+    let parquet = case.out_dir().join("timeseries.parquet");
+    let table = read_parquet(&parquet).expect("timeseries.parquet reads back");
+    for name in TIMESERIES_COLUMNS {
+        assert!(table.column(name).is_some(), "column `{name}` missing");
+    }
+    let rows = table.check().expect("consistent table");
+    // 200 s sampled every 0.5 s, both ends included.
+    assert_eq!(rows, 401);
+    let t_s = read_parquet_f64_column(&parquet, "t_s").expect("t_s");
+    assert_abs_diff_eq!(t_s[0], 0.0);
+    assert_abs_diff_eq!(t_s[rows - 1], 200.0, epsilon = 1e-9);
+    let rudder = read_parquet_f64_column(&parquet, "rudder_deg").expect("rudder_deg");
+    let max_rudder = rudder.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    assert_abs_diff_eq!(max_rudder, 35.0, epsilon = 1e-9);
+
+    let summary = case.summary();
+    assert_eq!(summary["end"], "completed");
+    let roll = &summary["roll"];
+    let (max, min) = (
+        roll["max_deg"].as_f64().expect("roll.max_deg"),
+        roll["min_deg"].as_f64().expect("roll.min_deg"),
+    );
+    assert!(min <= max, "{roll}");
+}
+
+#[test]
+fn simulate_roll_decay_summary_has_natural_period() {
+    let case = Case::new();
+    case.write_run_from("ropax_roll_decay.toml", 120.0);
+    let sim = case.simulate();
+    assert_eq!(sim.code, Some(0), "{}", sim.stderr);
+    let summary = case.summary();
+    assert_eq!(summary["end"], "completed");
+    let period = summary["decay"]["natural_period_s"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("decay.natural_period_s missing: {summary}"));
+    // The ship file fixes the natural roll period at 19 s.
+    assert_abs_diff_eq!(period, 19.0, epsilon = 0.5);
+}
+
+#[test]
+fn simulate_zigzag_summary_has_first_overshoot() {
+    let case = Case::new();
+    case.write_run_from("ropax_zigzag.toml", 200.0);
+    let sim = case.simulate();
+    assert_eq!(sim.code, Some(0), "{}", sim.stderr);
+    let summary = case.summary();
+    assert_eq!(summary["end"], "completed");
+    let overshoot = summary["zigzag"]["first_overshoot_deg"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("zigzag.first_overshoot_deg missing: {summary}"));
+    assert!(overshoot > 0.0 && overshoot < 20.0, "{overshoot}");
+}
+
+#[test]
+fn hydrostatics_json_has_exactly_the_report_keys() {
+    let run = Run::of(
+        rollrisk()
+            .arg("hydrostatics")
+            .arg(Path::new(CONFIGS).join("ropax.toml"))
+            .arg("--json"),
+    );
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert_eq!(run.stderr, "");
+    let json: serde_json::Value = serde_json::from_str(&run.stdout).expect("JSON on stdout");
+    let object = json.as_object().expect("a JSON object");
+    let mut keys: Vec<&str> = object.keys().map(String::as_str).collect();
+    keys.sort_unstable();
+    let mut expected = vec![
+        "volume_m3",
+        "lcb_m",
+        "kb_m",
+        "km_t_m",
+        "gm_t_m",
+        "bm_l_m",
+        "awp_m2",
+        "wetted_surface_m2",
+        "gz",
+    ];
+    expected.sort_unstable();
+    assert_eq!(keys, expected);
+    for (key, value) in object.iter().filter(|(k, _)| *k != "gz") {
+        assert!(value.as_f64().is_some_and(f64::is_finite), "{key}: {value}");
+    }
+    let gz = object["gz"].as_array().expect("gz is a list");
+    assert_eq!(gz.len(), 13);
+    for (k, point) in gz.iter().enumerate() {
+        let point = point.as_object().expect("gz point is an object");
+        let mut point_keys: Vec<&str> = point.keys().map(String::as_str).collect();
+        point_keys.sort_unstable();
+        assert_eq!(point_keys, ["gz_m", "heel_deg"]);
+        let heel = point["heel_deg"].as_f64().expect("heel_deg");
+        assert_abs_diff_eq!(heel, 5.0 * k as f64);
+        assert!(point["gz_m"].as_f64().is_some_and(f64::is_finite));
+    }
+}
+
+#[test]
+fn hydrostatics_table_shows_gz() {
+    let run = Run::of(
+        rollrisk()
+            .arg("hydrostatics")
+            .arg(Path::new(CONFIGS).join("ropax.toml")),
+    );
+    assert_eq!(run.code, Some(0), "{}", run.stderr);
+    assert!(run.stdout.contains("GZ"), "{}", run.stdout);
+}
+
+#[test]
+fn help_exits_zero() {
+    for args in [&["--help"][..], &["simulate", "--help"][..]] {
+        let run = Run::of(rollrisk().args(args));
+        assert_eq!(run.code, Some(0), "{args:?}: {}", run.stderr);
+        assert!(run.stdout.contains("Usage"), "{args:?}: {}", run.stdout);
+    }
+}
+
+#[test]
+fn unknown_subcommand_exits_two() {
+    let run = Run::of(rollrisk().arg("fly"));
+    assert_eq!(run.code, Some(2), "{}", run.stderr);
+    assert!(run.stderr.contains("fly"), "{}", run.stderr);
+}
