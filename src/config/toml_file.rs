@@ -42,7 +42,10 @@ pub fn parse_toml<T: DeserializeOwned>(text: &str, path: &Path) -> Result<T, Con
         ),
     })?;
     serde_path_to_error::deserialize(deserializer).map_err(|e| {
-        let key = e.path().to_string();
+        let key = match e.path().to_string() {
+            root if root == "." => "(top level)".to_string(),
+            path => path,
+        };
         let inner = e.into_inner();
         let line = inner.span().map_or(1, |s| line_of(text, s.start));
         ConfigError::Parse {
