@@ -42,10 +42,12 @@ pub enum Command {
     /// Floats the ship at its equilibrium for the configured displacement and centre of
     /// gravity (free trim) and prints volume, centres, metacentric heights, waterplane,
     /// wetted surface and the GZ curve from 0° to 60° by 5° at constant displacement with
-    /// free sinkage and trim.
+    /// free sinkage and trim. With --draught-m the ship floats at that draught instead
+    /// (even keel, or at --trim-m), with the displacement that draught gives.
     ///
-    /// Example:
+    /// Examples:
     ///   rollrisk hydrostatics configs/ropax.toml --json
+    ///   rollrisk hydrostatics configs/ropax.toml --draught-m 5.5 --trim-m 0.5
     #[command(verbatim_doc_comment)]
     Hydrostatics {
         /// The ship file (TOML).
@@ -54,6 +56,17 @@ pub enum Command {
         /// gm_t_m, bm_l_m, awp_m2, wetted_surface_m2, gz).
         #[arg(long)]
         json: bool,
+        /// Float at this draught (m, at midship Lpp/2) instead of the configured mass.
+        #[arg(long, value_name = "M")]
+        draught_m: Option<f64>,
+        /// Trim by the stern over Lpp (m, T_aft − T_fwd) with --draught-m (default 0).
+        #[arg(
+            long,
+            value_name = "M",
+            requires = "draught_m",
+            allow_negative_numbers = true
+        )]
+        trim_m: Option<f64>,
     },
 }
 

@@ -76,7 +76,15 @@ fn run(cli: Cli) -> Exit {
             }
             Exit::Success
         }
-        Command::Hydrostatics { ship, json } => match hydrostatics::hydrostatics_report(&ship) {
+        Command::Hydrostatics {
+            ship,
+            json,
+            draught_m,
+            trim_m,
+        } => match hydrostatics::hydrostatics_report(
+            &ship,
+            draught_m.map(|d| (d, trim_m.unwrap_or(0.0))),
+        ) {
             Ok((report_, warnings)) => {
                 for w in &warnings {
                     eprintln!("rollrisk: {w}");

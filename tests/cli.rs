@@ -656,3 +656,35 @@ fn unknown_subcommand_exits_two() {
     assert_eq!(run.code, Some(2), "{}", run.stderr);
     assert!(run.stderr.contains("fly"), "{}", run.stderr);
 }
+
+/// `--draught-m 6.1` floats the RoPax at its design waterline: the reference table's
+/// 13 766 m³; a draught above the closing height is a usage error naming the flag.
+#[test]
+fn hydrostatics_at_a_given_draught() {
+    let ship = Path::new(CONFIGS).join("ropax.toml");
+    let out = rollrisk()
+        .args([
+            "hydrostatics",
+            &display(&ship),
+            "--json",
+            "--draught-m",
+            "6.1",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let volume = v["volume_m3"].as_f64().unwrap();
+    assert!((volume - 13766.0).abs() < 1.0, "{volume}");
+    let bad = rollrisk()
+        .args(["hydrostatics", &display(&ship), "--draught-m", "20"])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("`--draught-m` = 20: must be in (0, 15) m"),
+        "{err}"
+    );
+}
