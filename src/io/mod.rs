@@ -13,6 +13,7 @@
 
 pub mod parquet;
 pub mod summary;
+pub mod svg;
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
