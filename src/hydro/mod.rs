@@ -4,3 +4,4 @@
 pub mod coefficients;
 pub mod estimate;
 pub mod retardation;
+pub mod strip;

@@ -1,0 +1,247 @@
+//! Strip theory of the Salvesen–Tuck–Faltinsen (1970) type: the 6×6 added mass and
+//! damping of the ship from two-dimensional section coefficients.
+//!
+//! Sections at body x (forward of the CG positive) carry 2D coefficients per unit length
+//! in the engine's axes (y starboard, z down, roll starboard down), with roll taken
+//! about the section's waterline point O, which lies at body depth z_O = KG − T below
+//! the CG. They are moved to the CG first (sway at O is η₂ − z_O η₄):
+//! a₂₄ᴳ = a₂₄ᴼ − z_O a₂₂, a₄₄ᴳ = a₄₄ᴼ − 2 z_O a₂₄ᴼ + z_O² a₂₂ (the same for b).
+//!
+//! With the vertical motion of a section η₃ − x η₅ and its lateral motion η₂ + x η₆
+//! (both hold for the engine's axes as for STF's), the zero-speed integrals are
+//! A₃₃ = ∫a₃₃, A₃₅ = A₅₃ = −∫x a₃₃, A₅₅ = ∫x² a₃₃, A₂₂ = ∫a₂₂, A₂₄ = ∫a₂₄,
+//! A₂₆ = ∫x a₂₂, A₄₄ = ∫a₄₄, A₄₆ = ∫x a₂₄, A₆₆ = ∫x² a₂₂, and likewise for B. The
+//! forward-speed terms at speed U (STF 1970, Table 1, without the transom end terms,
+//! which this engine does not keep: the RoPax's immersed transom is 10 m² against a
+//! midship section of 150 m²):
+//! - A₃₅ = −∫x a₃₃ − (U/ω²) B₃₃⁰, B₃₅ = −∫x b₃₃ + U A₃₃⁰,
+//!   A₅₃ = −∫x a₃₃ + (U/ω²) B₃₃⁰, B₅₃ = −∫x b₃₃ − U A₃₃⁰,
+//! - A₅₅ = ∫x² a₃₃ + (U²/ω²) A₃₃⁰, B₅₅ = ∫x² b₃₃ + (U²/ω²) B₃₃⁰,
+//! - A₂₆ = ∫x a₂₂ + (U/ω²) B₂₂⁰, B₂₆ = ∫x b₂₂ − U A₂₂⁰,
+//!   A₆₂ = ∫x a₂₂ − (U/ω²) B₂₂⁰, B₆₂ = ∫x b₂₂ + U A₂₂⁰,
+//! - A₄₆ = ∫x a₂₄ + (U/ω²) B₂₄⁰, B₄₆ = ∫x b₂₄ − U A₂₄⁰,
+//!   A₆₄ = ∫x a₂₄ − (U/ω²) B₂₄⁰, B₆₄ = ∫x b₂₄ + U A₂₄⁰,
+//! - A₆₆ = ∫x² a₂₂ + (U²/ω²) A₂₂⁰, B₆₆ = ∫x² b₂₂ + (U²/ω²) B₂₂⁰.
+//!
+//! Here the superscript 0 marks the zero-speed integrals ∫a, ∫b. The 2D coefficients
+//! are evaluated at the encounter frequency ω (the caller passes ω_e). Surge is not a
+//! strip-theory mode: a₁₁ is the estimate of [`super::estimate`] and b₁₁ = 0.
+//!
+//! ## References
+//! - N. Salvesen, E. O. Tuck, O. Faltinsen, "Ship motions and sea loads", Trans. SNAME
+//!   78 (1970) 250–287.
+//! - J. M. J. Journée, W. W. Massie, *Offshore Hydromechanics*, TU Delft 2001, §6.3.
+
+use nalgebra::Matrix6;
+
+/// 2D coefficients of one section at one frequency, per unit length, engine axes, roll
+/// about the section's waterline point.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SectionCoefficients {
+    /// Sway added mass, kg/m.
+    pub a22: f64,
+    /// Sway damping, kg/(m·s).
+    pub b22: f64,
+    /// Heave added mass, kg/m.
+    pub a33: f64,
+    /// Heave damping, kg/(m·s).
+    pub b33: f64,
+    /// Roll added inertia about the waterline point, kg·m²/m.
+    pub a44: f64,
+    /// Roll damping about the waterline point, kg·m²/(m·s).
+    pub b44: f64,
+    /// Sway–roll coupling a₂₄ = a₄₂ about the waterline point, kg·m/m.
+    pub a24: f64,
+    /// Sway–roll coupling damping, kg·m/(m·s).
+    pub b24: f64,
+}
+
+impl SectionCoefficients {
+    /// The coefficients with roll about the CG, for a waterline point O at body depth
+    /// `z_o_m` (positive when O is below the CG).
+    #[must_use]
+    pub fn about_cg(&self, z_o_m: f64) -> Self {
+        let z = z_o_m;
+        Self {
+            a24: self.a24 - z * self.a22,
+            b24: self.b24 - z * self.b22,
+            a44: self.a44 - 2.0 * z * self.a24 + z * z * self.a22,
+            b44: self.b44 - 2.0 * z * self.b24 + z * z * self.b22,
+            ..*self
+        }
+    }
+}
+
+/// One strip: its body x, its integration weight and its 2D coefficients (about the CG).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Strip {
+    /// Body x, m.
+    pub x_m: f64,
+    /// Integration weight along x, m.
+    pub weight_m: f64,
+    /// 2D coefficients with roll about the CG.
+    pub coefficients: SectionCoefficients,
+}
+
+/// The 6×6 added mass and damping (without surge) at frequency `omega_rad_s` and
+/// forward speed `speed_m_s`, from strips whose coefficients were evaluated at that
+/// frequency.
+#[must_use]
+pub fn strip_matrices(
+    strips: &[Strip],
+    omega_rad_s: f64,
+    speed_m_s: f64,
+) -> (Matrix6<f64>, Matrix6<f64>) {
+    let mut a = Matrix6::zeros();
+    let mut b = Matrix6::zeros();
+    // Zero-speed integrals ∫f, ∫x f, ∫x² f for each 2D coefficient.
+    let mut sums = [[0.0f64; 3]; 8];
+    for s in strips {
+        let c = s.coefficients;
+        let values = [c.a22, c.b22, c.a33, c.b33, c.a44, c.b44, c.a24, c.b24];
+        for (k, v) in values.iter().enumerate() {
+            sums[k][0] += s.weight_m * v;
+            sums[k][1] += s.weight_m * v * s.x_m;
+            sums[k][2] += s.weight_m * v * s.x_m * s.x_m;
+        }
+    }
+    let [a22, b22, a33, b33, a44, b44, a24, b24] = sums;
+    let u = speed_m_s;
+    let uw = u / (omega_rad_s * omega_rad_s);
+    let uw2 = u * uw;
+    // Heave and pitch.
+    a[(2, 2)] = a33[0];
+    b[(2, 2)] = b33[0];
+    a[(2, 4)] = -a33[1] - uw * b33[0];
+    b[(2, 4)] = -b33[1] + u * a33[0];
+    a[(4, 2)] = -a33[1] + uw * b33[0];
+    b[(4, 2)] = -b33[1] - u * a33[0];
+    a[(4, 4)] = a33[2] + uw2 * a33[0];
+    b[(4, 4)] = b33[2] + uw2 * b33[0];
+    // Sway, roll and yaw.
+    a[(1, 1)] = a22[0];
+    b[(1, 1)] = b22[0];
+    a[(1, 3)] = a24[0];
+    a[(3, 1)] = a24[0];
+    b[(1, 3)] = b24[0];
+    b[(3, 1)] = b24[0];
+    a[(3, 3)] = a44[0];
+    b[(3, 3)] = b44[0];
+    a[(1, 5)] = a22[1] + uw * b22[0];
+    b[(1, 5)] = b22[1] - u * a22[0];
+    a[(5, 1)] = a22[1] - uw * b22[0];
+    b[(5, 1)] = b22[1] + u * a22[0];
+    a[(3, 5)] = a24[1] + uw * b24[0];
+    b[(3, 5)] = b24[1] - u * a24[0];
+    a[(5, 3)] = a24[1] - uw * b24[0];
+    b[(5, 3)] = b24[1] + u * a24[0];
+    a[(5, 5)] = a22[2] + uw2 * a22[0];
+    b[(5, 5)] = b22[2] + uw2 * b22[0];
+    (a, b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn uniform_strips(n: usize, length: f64, c: SectionCoefficients) -> Vec<Strip> {
+        let dx = length / n as f64;
+        (0..n)
+            .map(|i| Strip {
+                x_m: -0.5 * length + (i as f64 + 0.5) * dx,
+                weight_m: dx,
+                coefficients: c,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn val_prismatic_body_integrals() {
+        // A prism of length L with uniform 2D coefficients: A₃₃ = a L, A₃₅ = 0 (about the
+        // middle), A₅₅ = a L³/12 (midpoint rule: L³/12 − L dx²/12).
+        let c = SectionCoefficients {
+            a22: 2.0,
+            b22: 1.0,
+            a33: 3.0,
+            b33: 0.5,
+            a44: 7.0,
+            b44: 0.1,
+            a24: -0.4,
+            b24: 0.05,
+        };
+        let (l, n) = (100.0, 1000);
+        let (a, b) = strip_matrices(&uniform_strips(n, l, c), 1.0, 0.0);
+        let dx = l / n as f64;
+        assert_relative_eq!(a[(2, 2)], 3.0 * l, max_relative = 1e-12);
+        assert!(a[(2, 4)].abs() < 1e-9);
+        assert_relative_eq!(
+            a[(4, 4)],
+            3.0 * (l.powi(3) / 12.0 - l * dx * dx / 12.0),
+            max_relative = 1e-9
+        );
+        assert_relative_eq!(
+            b[(5, 5)],
+            1.0 * (l.powi(3) / 12.0 - l * dx * dx / 12.0),
+            max_relative = 1e-9
+        );
+        assert_relative_eq!(a[(1, 3)], -0.4 * l, max_relative = 1e-12);
+        // Zero speed: symmetric.
+        assert!((a - a.transpose()).norm() < 1e-9 * a.norm());
+        assert!((b - b.transpose()).norm() < 1e-9 * b.norm());
+    }
+
+    #[test]
+    fn inv_speed_terms_follow_stf_structure() {
+        // At speed, A₃₅ − A₅₃ = −2 (U/ω²) B₃₃ and B₃₅ − B₅₃ = 2 U A₃₃ (STF Table 1).
+        let c = SectionCoefficients {
+            a33: 3.0,
+            b33: 0.5,
+            a22: 2.0,
+            b22: 1.0,
+            ..Default::default()
+        };
+        let strips = uniform_strips(100, 50.0, c);
+        let (w, u) = (0.8, 6.0);
+        let (a, b) = strip_matrices(&strips, w, u);
+        assert_relative_eq!(
+            a[(2, 4)] - a[(4, 2)],
+            -2.0 * u / (w * w) * b[(2, 2)],
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(
+            b[(2, 4)] - b[(4, 2)],
+            2.0 * u * a[(2, 2)],
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(
+            a[(1, 5)] - a[(5, 1)],
+            2.0 * u / (w * w) * b[(1, 1)],
+            max_relative = 1e-12
+        );
+    }
+
+    #[test]
+    fn inv_roll_transfer_to_cg_is_a_rigid_motion() {
+        // Moving the roll axis down by z and back gives the original coefficients, and
+        // a44 about the new axis equals the energy of the motion y = −z φ of O.
+        let c = SectionCoefficients {
+            a22: 2.0,
+            a44: 7.0,
+            a24: -0.4,
+            b22: 1.0,
+            b44: 3.0,
+            b24: 0.2,
+            ..Default::default()
+        };
+        let there = c.about_cg(4.0);
+        let back = there.about_cg(-4.0);
+        assert_relative_eq!(back.a44, c.a44, max_relative = 1e-12);
+        assert_relative_eq!(back.a24, c.a24, max_relative = 1e-12);
+        assert_relative_eq!(
+            there.a44,
+            7.0 + 2.0 * 4.0 * 0.4 + 16.0 * 2.0,
+            max_relative = 1e-12
+        );
+    }
+}
