@@ -3,3 +3,5 @@
 
 pub mod coefficients;
 pub mod estimate;
+pub mod frank;
+pub mod green2d;

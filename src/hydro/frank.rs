@@ -1,0 +1,1274 @@
+//! Two-dimensional added mass and damping of a ship section by Frank's close-fit
+//! pulsating-source method, deep water, with the irregular frequencies removed.
+//!
+//! ## Brief overview
+//! - [`SectionContour`]: the immersed starboard half of a section, keel to waterline;
+//!   from a [`hull::Section`](crate::hull::Section) at a draught, from raw points, or
+//!   the reference shapes [`SectionContour::semicircle`] and [`SectionContour::rectangle`].
+//! - [`FrankSection`]: the contour with everything that does not depend on frequency
+//!   precomputed; [`FrankSection::coefficients`] solves one frequency,
+//!   [`FrankSection::infinite_frequency`] and [`FrankSection::zero_frequency`] the limits.
+//! - [`SectionCoefficients`]: a₂₂, a₃₃, a₄₄, a₂₄ = a₄₂ and the damping, per unit length,
+//!   with the far-field wave amplitudes and the transfer to another roll axis.
+//!
+//! ## Axes and signs
+//! The method works directly in the engine's body axes (design.md §2) restricted to the
+//! section plane: y to starboard, z **down**, measured from the still waterline, so the
+//! immersed contour has z ≥ 0; roll is positive starboard down (rotation about +x). The
+//! contour is given as starboard points (y, z) from the keel (y = 0) to the waterline
+//! (z = 0); the port half is its mirror. Hull offsets (z_bl up from the baseline) convert
+//! as z = T − z_bl. Normals n point out of the hull into the water; the generalised normals
+//! are n₂ = n_y, n₃ = n_z and n₄ = y n_z − (z − z_R) n_y for a roll axis at depth z_R
+//! (z_R = 0: the waterline, the default; z_R = T − KG for the centre of gravity). The
+//! phasor convention is x(t) = Re[X e^{iωt}] and the radiation force is
+//! F_i = −(−ω² a_ij + iω b_ij) ξ_j, so per unit velocity potential φ_j (∂φ_j/∂n = n_j)
+//! a_ij − i b_ij/ω = −ρ ∮ φ_j n_i ds. With these signs a₂₄ < 0 for a roll axis at the
+//! waterline (the immersed part moves to port when the ship rolls starboard down).
+//! Units: a₂₂, a₃₃ kg/m; a₂₄ kg (kg·m per m); a₄₄ kg·m (kg·m² per m); damping the same
+//! per second.
+//!
+//! ## Method
+//! Frank (1967): the contour and its port mirror are cut into straight segments carrying
+//! constant source strengths, symmetric (heave) or antisymmetric (sway, roll) about the
+//! centreplane; the normal velocity is matched at the segment midpoints. The Green
+//! function is the deep-water pulsating source of [`super::green2d`]. Its Rankine part
+//! ln r₁ − ln r₂ is integrated over each segment in closed form (the self term by the
+//! principal value, with the jump π σᵢ); its wave part is integrated in closed form too,
+//! from E₁ at the segment ends (see the module docs of [`super::green2d`]), so that no
+//! quadrature error or near-singular Gauss rule enters. The pressure integral uses the
+//! potential at the midpoints (Frank's rule). Everything that does not depend on ω (the
+//! geometry, the Rankine influence matrices, the complex distances whose product with K
+//! is the argument of E₁) is computed once in [`FrankSection::new`].
+//!
+//! ## Irregular frequencies
+//! A source distribution fails at the eigenfrequencies of the interior Dirichlet problem
+//! (the fluid that would fill the section below its waterline, with φ = 0 on the hull
+//! and the free-surface condition on the interior waterline). For a rectangle of beam B
+//! and draught T they are K = (nπ/B) coth(nπT/B), n odd for heave and even for
+//! sway/roll: for B/T = 2 the first heave one is at KB/2 = (π/2) coth(π/2) = 1.7126,
+//! i.e. ω²B/(2g) = 1.7126, and the first sway/roll one at ω²B/(2g) = π coth(π) = 3.1534.
+//! [`IrregularFrequencies::Lid`] (the default) removes them by a lid for source
+//! distributions: extra sources on the interior waterline (the "lid", y ∈ [−b, b], z = 0)
+//! and on it the extra condition (∂/∂z + K(1 − iε)) φ = 0, ε = [`LID_DAMPING`]. The
+//! interior field then obeys, instead of the free-surface condition, one with an
+//! imaginary part: Green's identity over the interior gives Im ∫_lid |φ|² = 0 for a
+//! homogeneous solution, so φ and ∂φ/∂z vanish on the lid and the interior field is zero
+//! — no eigenvalues, a unique representation at every frequency. The exterior solution is
+//! unchanged, since the lid sources satisfy the free-surface and radiation conditions
+//! outside like any other (their far field is included in the wave amplitudes). The lid
+//! condition differs from the exterior free-surface condition by iεKφ at the waterline
+//! corner, which the interior field cannot meet smoothly: the price is an O(ε h)
+//! discretisation error, which is why ε is small but not tiny (see [`LID_DAMPING`]).
+//! This is the source-formulation counterpart of the extended boundary conditions of
+//! Ohmatsu (1975) and of the lid of Lee, Newman & Zhu (1996); the imaginary impedance
+//! plays the role of their interior damping. [`IrregularFrequencies::Ignore`] omits the
+//! lid (plain Frank, wrong near the irregular frequencies).
+//!
+//! ## Limits
+//! - ω → ∞: φ = 0 on the free surface (G = ln r₁ − ln r₂, the body and its image in the
+//!   free surface moving in opposition), [`FrankSection::infinite_frequency`]. For a
+//!   semicircle a₃₃(∞) = ρπR²/2 and a₂₂(∞) = 2ρR²/π.
+//! - ω → 0: the free surface becomes a rigid wall (G = ln r₁ + ln r₂) for sway and roll,
+//!   [`FrankSection::zero_frequency`]. The 2D heave added mass grows like −ln(ω²B/g) as
+//!   ω → 0 (Ursell 1949): a net source strength radiates a log potential; that limit is
+//!   returned as +∞ and must not be used in strip theory (the 3D heave added mass stays
+//!   finite).
+//! - Damping tends to zero at both ends.
+//!
+//! ## References
+//! - W. Frank, "Oscillation of cylinders in or below the free surface of deep fluids",
+//!   NSRDC report 2375, 1967.
+//! - F. Ursell, "On the heaving motion of a circular cylinder on the surface of a fluid",
+//!   Q. J. Mech. Appl. Math. 2 (1949) 218–231.
+//! - J. H. Vugts, "The hydrodynamic coefficients for swaying, heaving and rolling
+//!   cylinders in a free surface", Int. Shipbuilding Progress 15 (1968) 251–276.
+//! - S. Ohmatsu, "On the irregular frequencies in the theory of oscillating bodies in a
+//!   free surface", Papers Ship Res. Inst. Tokyo 48 (1975).
+//! - C.-H. Lee, J. N. Newman, X. Zhu, "An extended boundary integral equation method for
+//!   the removal of irregular frequency effects", Int. J. Numer. Meth. Fluids 23 (1996).
+//! - J. M. J. Journée, W. W. Massie, *Offshore Hydromechanics*, TU Delft 2001, §6.
+//! - J. N. Newman, *Marine Hydrodynamics*, MIT Press 1977, §6.17 (energy and damping).
+
+use nalgebra::{DMatrix, Matrix3};
+use rustfft::num_complex::Complex64;
+
+use super::green2d::WaveTerms;
+use crate::frames::Dof;
+use crate::hull::Section;
+use crate::units::{G_M_S2, RHO_SEA_KG_M3};
+
+/// A section or solver input that cannot be used.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum FrankError {
+    /// The contour is not a valid immersed half section.
+    #[error("section contour: {0}")]
+    BadContour(String),
+    /// A parameter outside its allowed range.
+    #[error("`{key}` = {value}: must be {allowed}")]
+    OutOfRange {
+        /// The parameter name.
+        key: String,
+        /// The offending value.
+        value: String,
+        /// The allowed range in words.
+        allowed: String,
+    },
+    /// The collocation system could not be solved (a degenerate contour).
+    #[error("the influence matrix is singular at ω = {omega_rad_s} rad/s")]
+    Singular {
+        /// The frequency, rad/s (∞ for the infinite-frequency problem).
+        omega_rad_s: f64,
+    },
+}
+
+fn out_of_range(key: &str, value: impl std::fmt::Display, allowed: &str) -> FrankError {
+    FrankError::OutOfRange {
+        key: key.to_string(),
+        value: value.to_string(),
+        allowed: allowed.to_string(),
+    }
+}
+
+/// The immersed starboard half of a ship section.
+///
+/// Points (y_m, z_m): y ≥ 0 to starboard, z ≥ 0 **down from the waterline**; the first
+/// point is on the centreline (y = 0, the keel), the last on the waterline (z = 0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SectionContour {
+    points: Vec<[f64; 2]>,
+}
+
+impl SectionContour {
+    /// A contour from raw points (y_m, z_m), z down from the waterline, keel first.
+    ///
+    /// A first point off the centreline gets a centreline point at the same depth
+    /// prepended (a flat keel); the contour ends at the first point at or above the
+    /// waterline (z ≤ 0), which is put on z = 0 by interpolation; repeated points are
+    /// dropped.
+    ///
+    /// # Errors
+    /// [`FrankError::BadContour`] for non-finite values, y < 0, fewer than two distinct
+    /// points, or a contour that never reaches the waterline.
+    pub fn from_points(points: &[[f64; 2]]) -> Result<SectionContour, FrankError> {
+        if points.iter().flatten().any(|v| !v.is_finite()) {
+            return Err(FrankError::BadContour("a coordinate is not finite".into()));
+        }
+        if points.iter().any(|p| p[0] < 0.0) {
+            return Err(FrankError::BadContour(
+                "half breadths y must be ≥ 0 (starboard half)".into(),
+            ));
+        }
+        let scale = points
+            .iter()
+            .map(|p| p[0].abs().max(p[1].abs()))
+            .fold(0.0, f64::max);
+        let tiny = 1e-9 * scale;
+        let mut out: Vec<[f64; 2]> = Vec::with_capacity(points.len() + 1);
+        let mut closed = false;
+        for (i, &p) in points.iter().enumerate() {
+            if i == 0 && p[0] > tiny && p[1] > 0.0 {
+                out.push([0.0, p[1]]);
+            }
+            if p[1] <= 0.0 {
+                let crossing = match out.last() {
+                    Some(&prev) if prev[1] > 0.0 && p[1] < 0.0 => {
+                        let s = prev[1] / (prev[1] - p[1]);
+                        [prev[0] + s * (p[0] - prev[0]), 0.0]
+                    }
+                    _ => [p[0], 0.0],
+                };
+                push_distinct(&mut out, crossing, tiny);
+                closed = true;
+                break;
+            }
+            push_distinct(&mut out, p, tiny);
+        }
+        if !closed {
+            return Err(FrankError::BadContour(
+                "the contour does not reach the waterline (z = 0)".into(),
+            ));
+        }
+        if out.len() < 2 {
+            return Err(FrankError::BadContour(
+                "fewer than two distinct points below the waterline".into(),
+            ));
+        }
+        if out[0][0] > tiny {
+            return Err(FrankError::BadContour(
+                "the first point must be on the centreline (y = 0)".into(),
+            ));
+        }
+        out[0][0] = 0.0;
+        Ok(SectionContour { points: out })
+    }
+
+    /// The immersed part of a hull station at draught `draught_m` (m above the
+    /// baseline): the half-breadth polyline is clipped at the waterline, with the
+    /// waterline point interpolated, and converted to z = draught − z_bl. The offsets'
+    /// own vertices are kept; use [`SectionContour::refined`] for a finer division.
+    ///
+    /// # Errors
+    /// [`FrankError::BadContour`] when the keel is at or above the waterline (the
+    /// station is dry) or the polyline ends below it.
+    pub fn from_hull_section(
+        section: &Section,
+        draught_m: f64,
+    ) -> Result<SectionContour, FrankError> {
+        if !draught_m.is_finite() {
+            return Err(out_of_range("draught_m", draught_m, "finite"));
+        }
+        let keel = section
+            .half_breadths
+            .first()
+            .map_or(f64::INFINITY, |p| p[0]);
+        if keel >= draught_m {
+            return Err(FrankError::BadContour(format!(
+                "station at x = {} m is dry: keel {keel} m ≥ draught {draught_m} m",
+                section.x_ap_m
+            )));
+        }
+        let points: Vec<[f64; 2]> = section
+            .half_breadths
+            .iter()
+            .map(|&[z_bl, y]| [y, draught_m - z_bl])
+            .collect();
+        SectionContour::from_points(&points).map_err(|e| match e {
+            FrankError::BadContour(m) => {
+                FrankError::BadContour(format!("station at x = {} m: {m}", section.x_ap_m))
+            }
+            other => other,
+        })
+    }
+
+    /// A semicircle of radius `radius_m` with `segments` equal chords (vertices on the
+    /// circle at equal angles).
+    ///
+    /// # Errors
+    /// [`FrankError::OutOfRange`] for a radius ≤ 0 or fewer than 2 segments.
+    pub fn semicircle(radius_m: f64, segments: usize) -> Result<SectionContour, FrankError> {
+        if !(radius_m > 0.0 && radius_m.is_finite()) {
+            return Err(out_of_range("radius_m", radius_m, "finite and > 0"));
+        }
+        if segments < 2 {
+            return Err(out_of_range("segments", segments, "≥ 2"));
+        }
+        let n = segments as f64;
+        let points = (0..=segments)
+            .map(|i| {
+                // From the keel (θ = π/2) to the waterline (θ = 0).
+                let theta = 0.5 * std::f64::consts::PI * (1.0 - i as f64 / n);
+                [radius_m * theta.cos(), radius_m * theta.sin()]
+            })
+            .collect::<Vec<_>>();
+        let mut contour = SectionContour::from_points(&points)?;
+        // Exact end points (cos(π/2) is 6e−17, not 0).
+        contour.points[0] = [0.0, radius_m];
+        if let Some(last) = contour.points.last_mut() {
+            *last = [radius_m, 0.0];
+        }
+        Ok(contour)
+    }
+
+    /// A rectangle of beam `beam_m` and draught `draught_m`, with `segments` on the half
+    /// contour shared between the half bottom and the side in proportion to their lengths,
+    /// graded toward the bilge corner (where the flow is singular) by a cosine rule.
+    ///
+    /// # Errors
+    /// [`FrankError::OutOfRange`] for a beam or draught ≤ 0 or fewer than 2 segments.
+    pub fn rectangle(
+        beam_m: f64,
+        draught_m: f64,
+        segments: usize,
+    ) -> Result<SectionContour, FrankError> {
+        if !(beam_m > 0.0 && beam_m.is_finite()) {
+            return Err(out_of_range("beam_m", beam_m, "finite and > 0"));
+        }
+        if !(draught_m > 0.0 && draught_m.is_finite()) {
+            return Err(out_of_range("draught_m", draught_m, "finite and > 0"));
+        }
+        if segments < 2 {
+            return Err(out_of_range("segments", segments, "≥ 2"));
+        }
+        let b = 0.5 * beam_m;
+        let share = b / (b + draught_m);
+        let n_bottom = ((segments as f64 * share).round() as usize).clamp(1, segments - 1);
+        let n_side = segments - n_bottom;
+        // Half-cosine spacing: fine at the corner, coarse at the keel and the waterline
+        // ends, where the flow is regular.
+        let quarter = 0.5 * std::f64::consts::PI;
+        let mut points = Vec::with_capacity(segments + 1);
+        for i in 0..=n_bottom {
+            let u = i as f64 / n_bottom as f64;
+            points.push([b * (quarter * u).sin(), draught_m]);
+        }
+        for i in 1..=n_side {
+            // Cosine spacing: fine at the corner and at the waterline.
+            let u = i as f64 / n_side as f64;
+            points.push([b, draught_m * 0.5 * (1.0 + (2.0 * quarter * u).cos())]);
+        }
+        if let Some(last) = points.last_mut() {
+            *last = [b, 0.0];
+        }
+        SectionContour::from_points(&points)
+    }
+
+    /// The same contour with about `segments` segments: every original vertex is kept
+    /// (chines and knuckles stay sharp) and each original edge is cut into equal parts,
+    /// their number proportional to its length (at least one). A contour that already
+    /// has as many segments is returned unchanged.
+    #[must_use]
+    pub fn refined(&self, segments: usize) -> SectionContour {
+        let edges = self.points.len() - 1;
+        if segments <= edges {
+            return self.clone();
+        }
+        let lengths: Vec<f64> = self
+            .points
+            .windows(2)
+            .map(|w| distance(w[0], w[1]))
+            .collect();
+        let total: f64 = lengths.iter().sum();
+        let mut points = Vec::with_capacity(segments + edges + 1);
+        points.push(self.points[0]);
+        for (w, len) in self.points.windows(2).zip(&lengths) {
+            let parts = ((segments as f64 * len / total).round() as usize).max(1);
+            for k in 1..=parts {
+                let s = k as f64 / parts as f64;
+                points.push([
+                    w[0][0] + s * (w[1][0] - w[0][0]),
+                    w[0][1] + s * (w[1][1] - w[0][1]),
+                ]);
+            }
+        }
+        SectionContour { points }
+    }
+
+    /// The points (y_m, z_m), keel first.
+    #[must_use]
+    pub fn points(&self) -> &[[f64; 2]] {
+        &self.points
+    }
+
+    /// Number of segments on the starboard half.
+    #[must_use]
+    pub fn segments(&self) -> usize {
+        self.points.len() - 1
+    }
+
+    /// Half breadth at the waterline, m.
+    #[must_use]
+    pub fn half_beam_m(&self) -> f64 {
+        self.points.last().map_or(0.0, |p| p[0])
+    }
+
+    /// Draught of the section (deepest point below the waterline), m.
+    #[must_use]
+    pub fn draught_m(&self) -> f64 {
+        self.points.iter().map(|p| p[1]).fold(0.0, f64::max)
+    }
+
+    /// Immersed area of the whole section (both halves), m².
+    #[must_use]
+    pub fn area_m2(&self) -> f64 {
+        // Shoelace over the starboard polygon closed along the waterline and centreline.
+        let mut twice = 0.0;
+        let n = self.points.len();
+        for i in 0..n {
+            let a = self.points[i];
+            let b = if i + 1 < n {
+                self.points[i + 1]
+            } else {
+                [0.0, 0.0]
+            };
+            twice += a[0] * b[1] - b[0] * a[1];
+        }
+        // The closing edge (0, 0) → first point contributes 0.
+        twice.abs()
+    }
+}
+
+fn push_distinct(out: &mut Vec<[f64; 2]>, p: [f64; 2], tiny: f64) {
+    if out.last().is_none_or(|&q| distance(p, q) > tiny) {
+        out.push(p);
+    }
+}
+
+fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// The imaginary part ε of the lid condition (∂/∂z + K(1 − iε)) φ = 0 (module docs).
+/// Any ε ≠ 0 makes the interior problem uniquely solvable; the lid condition cannot match
+/// the hull's at the waterline corner, which costs an error of order ε·h (h the segment
+/// length there), while a small ε leaves the interior resonance lightly damped. With 0.3
+/// the first irregular frequency of a B/T = 2 rectangle leaves no visible trace at 24
+/// segments and the lid changes the coefficients away from it by less than 1 % (tests).
+pub const LID_DAMPING: f64 = 0.3;
+
+/// How the irregular frequencies of the source method are handled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum IrregularFrequencies {
+    /// Sources on the interior waterline with (∂/∂z + K(1 − iε)) φ = 0 there (module
+    /// docs). The lid gets about half as many segments per metre as the hull.
+    #[default]
+    Lid,
+    /// Plain Frank: results are wrong near the interior eigenfrequencies.
+    Ignore,
+}
+
+/// Physical constants and method choices.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrankOptions {
+    /// Water density, kg/m³. Default: sea water, [`RHO_SEA_KG_M3`].
+    pub rho_kg_m3: f64,
+    /// Gravitational acceleration, m/s². Default [`G_M_S2`].
+    pub g_m_s2: f64,
+    /// Irregular-frequency treatment. Default: the lid.
+    pub irregular: IrregularFrequencies,
+}
+
+impl Default for FrankOptions {
+    fn default() -> Self {
+        FrankOptions {
+            rho_kg_m3: RHO_SEA_KG_M3,
+            g_m_s2: G_M_S2,
+            irregular: IrregularFrequencies::Lid,
+        }
+    }
+}
+
+/// The modes of a section, in the order of the 3 × 3 matrices of
+/// [`SectionCoefficients`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SectionMode {
+    /// Sway, along y (starboard).
+    Sway = 0,
+    /// Heave, along z (down).
+    Heave = 1,
+    /// Roll about the roll axis, starboard down positive.
+    Roll = 2,
+}
+
+impl SectionMode {
+    /// The section mode of a ship DOF, `None` for surge, pitch and yaw.
+    #[must_use]
+    pub fn from_dof(dof: Dof) -> Option<SectionMode> {
+        match dof {
+            Dof::Sway => Some(SectionMode::Sway),
+            Dof::Heave => Some(SectionMode::Heave),
+            Dof::Roll => Some(SectionMode::Roll),
+            _ => None,
+        }
+    }
+}
+
+/// Two-dimensional radiation coefficients of a section at one frequency, per unit length.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SectionCoefficients {
+    /// Frequency ω, rad/s (∞ for [`FrankSection::infinite_frequency`], 0 for
+    /// [`FrankSection::zero_frequency`]).
+    pub omega_rad_s: f64,
+    /// Depth of the roll axis below the waterline, m (z down; negative above the
+    /// waterline). Change it with [`SectionCoefficients::with_roll_axis`].
+    pub roll_axis_z_m: f64,
+    /// Added mass `[influenced][radiating]`, indexed by [`SectionMode`]: a₂₂, a₃₃ kg/m,
+    /// a₂₄ = a₄₂ kg, a₄₄ kg·m. Heave does not couple with sway or roll (zero entries).
+    pub added_mass: Matrix3<f64>,
+    /// Damping, same layout: b₂₂, b₃₃ kg/(m·s), b₂₄ = b₄₂ kg/s, b₄₄ kg·m/s.
+    pub damping: Matrix3<f64>,
+    /// Far-field amplitude A of each mode's potential per unit velocity on the starboard
+    /// side: φ → A e^{−Kz} e^{−iKy} as y → +∞ (m for sway and heave, m² for roll; port:
+    /// heave the same, sway and roll the opposite sign). Zero at the limits ω = 0, ∞.
+    pub far_field: [Complex64; 3],
+}
+
+impl SectionCoefficients {
+    /// The coefficients for a roll axis at depth `roll_axis_z_m` (z down from the
+    /// waterline) instead of the current one. With d = z_new − z_old the roll normal is
+    /// n₄' = n₄ + d n₂, so a₄₄' = a₄₄ + 2d a₂₄ + d² a₂₂, a₂₄' = a₂₄ + d a₂₂ and likewise
+    /// for the damping and the far-field amplitude.
+    #[must_use]
+    pub fn with_roll_axis(&self, roll_axis_z_m: f64) -> SectionCoefficients {
+        let d = roll_axis_z_m - self.roll_axis_z_m;
+        let t = Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, d, 0.0, 1.0);
+        let mut far_field = self.far_field;
+        far_field[2] += far_field[0] * d;
+        SectionCoefficients {
+            omega_rad_s: self.omega_rad_s,
+            roll_axis_z_m,
+            added_mass: t * self.added_mass * t.transpose(),
+            damping: t * self.damping * t.transpose(),
+            far_field,
+        }
+    }
+
+    /// Added mass between two ship DOFs (0 for DOFs a section does not have).
+    #[must_use]
+    pub fn added_mass_dof(&self, influenced: Dof, radiating: Dof) -> f64 {
+        match (
+            SectionMode::from_dof(influenced),
+            SectionMode::from_dof(radiating),
+        ) {
+            (Some(i), Some(j)) => self.added_mass[(i as usize, j as usize)],
+            _ => 0.0,
+        }
+    }
+
+    /// Damping between two ship DOFs (0 for DOFs a section does not have).
+    #[must_use]
+    pub fn damping_dof(&self, influenced: Dof, radiating: Dof) -> f64 {
+        match (
+            SectionMode::from_dof(influenced),
+            SectionMode::from_dof(radiating),
+        ) {
+            (Some(i), Some(j)) => self.damping[(i as usize, j as usize)],
+            _ => 0.0,
+        }
+    }
+
+    /// Radiated wave amplitude per unit motion amplitude, Ā = ω²|A|/g, on each side
+    /// (dimensionless for sway and heave, m/rad for roll).
+    #[must_use]
+    pub fn wave_amplitude_ratio(&self, mode: SectionMode, g_m_s2: f64) -> f64 {
+        self.omega_rad_s * self.omega_rad_s * self.far_field[mode as usize].norm() / g_m_s2
+    }
+
+    /// The damping implied by the energy the radiated waves carry away: the mean power
+    /// ½ b|U|² equals the flux ½ρg|ζ|² c_g on each side with |ζ| = (ω/g)|U||A| and
+    /// c_g = g/(2ω), so b_ij = ρω Re(A_i Ā_j) (both sides, the port amplitudes being
+    /// ±A), i.e. b_ii = ρg²Ā²/ω³ with Ā the wave amplitude ratio.
+    #[must_use]
+    pub fn far_field_damping(&self, rho_kg_m3: f64) -> Matrix3<f64> {
+        Matrix3::from_fn(|i, j| {
+            if (i == 1) != (j == 1) {
+                0.0
+            } else {
+                rho_kg_m3 * self.omega_rad_s * (self.far_field[i] * self.far_field[j].conj()).re
+            }
+        })
+    }
+}
+
+/// One straight segment of sources (or of collocation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Segment {
+    a: [f64; 2],
+    b: [f64; 2],
+    mid: [f64; 2],
+    len: f64,
+    /// Unit tangent a → b.
+    t: [f64; 2],
+    /// Unit normal out of the hull (for the lid: +z, the derivative taken there).
+    n: [f64; 2],
+}
+
+impl Segment {
+    fn new(a: [f64; 2], b: [f64; 2]) -> Segment {
+        let len = distance(a, b);
+        let t = [(b[0] - a[0]) / len, (b[1] - a[1]) / len];
+        Segment {
+            a,
+            b,
+            mid: [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
+            len,
+            t,
+            // Keel to waterline on the starboard side: the water is on the right of t.
+            n: [-t[1], t[0]],
+        }
+    }
+
+    fn port(&self) -> Segment {
+        let a = [-self.a[0], self.a[1]];
+        let b = [-self.b[0], self.b[1]];
+        let mut s = Segment::new(a, b);
+        s.n = [-self.n[0], self.n[1]];
+        s
+    }
+}
+
+/// ∫ ln|p − s| ds over the segment a → b and its gradient with respect to p. With
+/// `on_segment` (p is the segment's own midpoint) the normal component of the gradient is
+/// the principal value, 0; the jump is added by the caller.
+fn log_integral(p: [f64; 2], a: [f64; 2], b: [f64; 2], on_segment: bool) -> (f64, [f64; 2]) {
+    let len = distance(a, b);
+    let t = [(b[0] - a[0]) / len, (b[1] - a[1]) / len];
+    let m = [-t[1], t[0]];
+    let rel = [p[0] - a[0], p[1] - a[1]];
+    let u1 = rel[0] * t[0] + rel[1] * t[1];
+    let u2 = u1 - len;
+    let h = if on_segment {
+        0.0
+    } else {
+        rel[0] * m[0] + rel[1] * m[1]
+    };
+    // ∫ ln√(u² + h²) du = u ln√(u² + h²) − u + h atan(u/h).
+    let g = |u: f64| -> f64 {
+        let r2 = u * u + h * h;
+        let log_part = if u == 0.0 { 0.0 } else { 0.5 * u * r2.ln() };
+        let atan_part = if h == 0.0 { 0.0 } else { h * (u / h).atan() };
+        log_part - u + atan_part
+    };
+    let value = g(u1) - g(u2);
+    let ln_ra = 0.5 * (u1 * u1 + h * h).ln();
+    let ln_rb = 0.5 * (u2 * u2 + h * h).ln();
+    let along = ln_ra - ln_rb;
+    let across = if h == 0.0 {
+        0.0
+    } else {
+        (u1 / h).atan() - (u2 / h).atan()
+    };
+    (
+        value,
+        [along * t[0] + across * m[0], along * t[1] + across * m[1]],
+    )
+}
+
+/// What the wave part of one (field point, source segment) pair needs at a frequency:
+/// indices into the field point's list of complex distances, and the segment's direction
+/// factors for its one or two pieces (split where the segment crosses the field point's y).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct WaveLink {
+    start: usize,
+    end: usize,
+    /// The split point, when the segment crosses y = y_P.
+    split: Option<usize>,
+    /// conj(c) = −(t_ζ − iσ t_η) of the first and the last piece.
+    c_bar: [Complex64; 2],
+    /// iσ n_y − n_z of the first and the last piece (field-point derivative factor).
+    d: [Complex64; 2],
+}
+
+/// The precomputed interaction of one field point with one source segment and its port
+/// mirror.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Interaction {
+    /// ∫ ln r₁ ds, ∫ ln r₂ ds over the starboard segment and over its mirror
+    /// `[starboard, port]`.
+    ln_r1: [f64; 2],
+    ln_r2: [f64; 2],
+    /// Their normal derivatives at the field point.
+    dn_ln_r1: [f64; 2],
+    dn_ln_r2: [f64; 2],
+    wave: [WaveLink; 2],
+}
+
+/// A section ready to be solved at any frequency.
+#[derive(Clone, Debug)]
+pub struct FrankSection {
+    options: FrankOptions,
+    body: Vec<Segment>,
+    lid: Vec<Segment>,
+    /// Per field point (body midpoints, then lid midpoints): the complex distances
+    /// w = −(z + ζ) + i|y − η| to the source nodes and split points (q = K w).
+    distances: Vec<Vec<Complex64>>,
+    /// `[field][source]`, sources = body segments then lid segments.
+    interactions: Vec<Vec<Interaction>>,
+}
+
+/// Source kinds for the two symmetry classes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Symmetry {
+    /// Port strength = starboard strength (heave).
+    Symmetric,
+    /// Port strength = −starboard strength (sway, roll).
+    Antisymmetric,
+}
+
+impl Symmetry {
+    fn port_sign(self) -> f64 {
+        match self {
+            Symmetry::Symmetric => 1.0,
+            Symmetry::Antisymmetric => -1.0,
+        }
+    }
+}
+
+/// The influence matrices of one symmetry class.
+struct Influence {
+    /// Normal velocity (body rows) and lid-condition rows, per unit source strength.
+    dn: DMatrix<Complex64>,
+    /// Potential at the body midpoints.
+    phi: DMatrix<Complex64>,
+}
+
+/// Which Green function a problem uses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Kernel {
+    /// Finite frequency, K = ω²/g.
+    Wave(f64),
+    /// ω → ∞: ln r₁ − ln r₂.
+    Infinite,
+    /// ω → 0: ln r₁ + ln r₂ (antisymmetric problems only).
+    Zero,
+}
+
+impl FrankSection {
+    /// Precompute the frequency-independent parts for `contour`.
+    ///
+    /// # Errors
+    /// [`FrankError::OutOfRange`] for a non-positive density or gravity.
+    pub fn new(
+        contour: &SectionContour,
+        options: FrankOptions,
+    ) -> Result<FrankSection, FrankError> {
+        if !(options.rho_kg_m3 > 0.0 && options.rho_kg_m3.is_finite()) {
+            return Err(out_of_range(
+                "rho_kg_m3",
+                options.rho_kg_m3,
+                "finite and > 0",
+            ));
+        }
+        if !(options.g_m_s2 > 0.0 && options.g_m_s2.is_finite()) {
+            return Err(out_of_range("g_m_s2", options.g_m_s2, "finite and > 0"));
+        }
+        let body: Vec<Segment> = contour
+            .points
+            .windows(2)
+            .map(|w| Segment::new(w[0], w[1]))
+            .collect();
+        let half_beam = contour.half_beam_m();
+        let lid = match options.irregular {
+            IrregularFrequencies::Lid if half_beam > 0.0 => {
+                let girth: f64 = body.iter().map(|s| s.len).sum();
+                let mean = girth / body.len() as f64;
+                // Half the hull's density suffices: the lid only has to remove the
+                // interior resonance, its discretisation barely shows in the results.
+                let n = ((0.5 * half_beam / mean).round() as usize).clamp(2, 32);
+                (0..n)
+                    .map(|i| {
+                        let y0 = half_beam * i as f64 / n as f64;
+                        let y1 = half_beam * (i + 1) as f64 / n as f64;
+                        let mut s = Segment::new([y0, 0.0], [y1, 0.0]);
+                        s.n = [0.0, 1.0];
+                        s
+                    })
+                    .collect()
+            }
+            _ => Vec::new(),
+        };
+        let mut section = FrankSection {
+            options,
+            body,
+            lid,
+            distances: Vec::new(),
+            interactions: Vec::new(),
+        };
+        section.precompute();
+        Ok(section)
+    }
+
+    /// The options the section was built with.
+    #[must_use]
+    pub fn options(&self) -> FrankOptions {
+        self.options
+    }
+
+    /// Number of lid segments on the starboard half (0 without the lid).
+    #[must_use]
+    pub fn lid_segments(&self) -> usize {
+        self.lid.len()
+    }
+
+    fn precompute(&mut self) {
+        let sources: Vec<Segment> = self.body.iter().chain(&self.lid).copied().collect();
+        let n_body = self.body.len();
+        // Source nodes: the body's, then the lid's, starboard then port; segment j of
+        // the body runs from node j to j + 1, lid segment l from n_body + 1 + l onward.
+        let mut nodes_stbd: Vec<[f64; 2]> = self.body.iter().map(|s| s.a).collect();
+        nodes_stbd.extend(self.body.last().map(|s| s.b));
+        nodes_stbd.extend(self.lid.iter().map(|s| s.a));
+        nodes_stbd.extend(self.lid.last().map(|s| s.b));
+        let n_nodes = nodes_stbd.len();
+        let node_of = |j: usize| -> usize { if j < n_body { j } else { j + 1 } };
+        let mut distances = Vec::with_capacity(sources.len());
+        let mut interactions = Vec::with_capacity(sources.len());
+        for (i, f) in sources.iter().enumerate() {
+            let p = f.mid;
+            let dist = |s: [f64; 2]| Complex64::new(-(p[1] + s[1]), (p[0] - s[0]).abs());
+            let mut w: Vec<Complex64> = nodes_stbd.iter().map(|&s| dist(s)).collect();
+            w.extend(nodes_stbd.iter().map(|&s| dist([-s[0], s[1]])));
+            let mut row = Vec::with_capacity(sources.len());
+            for (j, s) in sources.iter().enumerate() {
+                let is_body_source = j < n_body;
+                let mut ln_r1 = [0.0; 2];
+                let mut ln_r2 = [0.0; 2];
+                let mut dn_ln_r1 = [0.0; 2];
+                let mut dn_ln_r2 = [0.0; 2];
+                let mut wave = [WaveLink {
+                    start: 0,
+                    end: 0,
+                    split: None,
+                    c_bar: [Complex64::new(0.0, 0.0); 2],
+                    d: [Complex64::new(0.0, 0.0); 2],
+                }; 2];
+                for (side, seg) in [*s, s.port()].iter().enumerate() {
+                    if is_body_source {
+                        let own = side == 0 && i == j;
+                        let (v1, g1) = log_integral(p, seg.a, seg.b, own);
+                        let ia = [seg.a[0], -seg.a[1]];
+                        let ib = [seg.b[0], -seg.b[1]];
+                        let (v2, g2) = log_integral(p, ia, ib, false);
+                        ln_r1[side] = v1;
+                        ln_r2[side] = v2;
+                        dn_ln_r1[side] = g1[0] * f.n[0] + g1[1] * f.n[1];
+                        dn_ln_r2[side] = g2[0] * f.n[0] + g2[1] * f.n[1];
+                    }
+                    let start = node_of(j) + side * n_nodes;
+                    wave[side] = wave_link(p, f.n, seg, [start, start + 1], &mut w);
+                }
+                row.push(Interaction {
+                    ln_r1,
+                    ln_r2,
+                    dn_ln_r1,
+                    dn_ln_r2,
+                    wave,
+                });
+            }
+            distances.push(w);
+            interactions.push(row);
+        }
+        self.distances = distances;
+        self.interactions = interactions;
+    }
+
+    /// Added mass and damping at frequency `omega_rad_s`, roll about the waterline
+    /// (use [`SectionCoefficients::with_roll_axis`] for another axis).
+    ///
+    /// # Errors
+    /// [`FrankError::OutOfRange`] for ω ≤ 0 or non-finite; [`FrankError::Singular`] if
+    /// the collocation system cannot be solved.
+    pub fn coefficients(&self, omega_rad_s: f64) -> Result<SectionCoefficients, FrankError> {
+        if !(omega_rad_s > 0.0 && omega_rad_s.is_finite()) {
+            return Err(out_of_range("omega_rad_s", omega_rad_s, "finite and > 0"));
+        }
+        let k = omega_rad_s * omega_rad_s / self.options.g_m_s2;
+        self.solve(Kernel::Wave(k), omega_rad_s)
+    }
+
+    /// The infinite-frequency added mass a(∞) (φ = 0 on the free surface); damping and
+    /// far field are zero, `omega_rad_s` is ∞. Roll about the waterline.
+    ///
+    /// # Errors
+    /// [`FrankError::Singular`] if the collocation system cannot be solved.
+    pub fn infinite_frequency(&self) -> Result<SectionCoefficients, FrankError> {
+        self.solve(Kernel::Infinite, f64::INFINITY)
+    }
+
+    /// The zero-frequency limit (rigid free surface) of the sway and roll added masses;
+    /// a₃₃ is +∞ (module docs), damping and far field zero, `omega_rad_s` is 0.
+    ///
+    /// # Errors
+    /// [`FrankError::Singular`] if the collocation system cannot be solved.
+    pub fn zero_frequency(&self) -> Result<SectionCoefficients, FrankError> {
+        self.solve(Kernel::Zero, 0.0)
+    }
+
+    /// Assemble the influence matrices of both symmetry classes: normal-velocity rows
+    /// (`dn`, body then lid) and potential rows for the body midpoints (`phi`), as
+    /// `[symmetric, antisymmetric]`.
+    #[allow(clippy::needless_range_loop)] // (i, j) index four arrays at once
+    fn assemble(&self, kernel: Kernel, terms: &[Vec<WaveTerms>]) -> [Influence; 2] {
+        let use_lid = matches!(kernel, Kernel::Wave(_));
+        let n_body = self.body.len();
+        let n = if use_lid {
+            n_body + self.lid.len()
+        } else {
+            n_body
+        };
+        let lid_impedance = match kernel {
+            Kernel::Wave(k) => Complex64::new(k, -k * LID_DAMPING),
+            _ => Complex64::new(0.0, 0.0),
+        };
+        let mut out = [
+            Influence {
+                dn: DMatrix::zeros(n, n),
+                phi: DMatrix::zeros(n_body, n),
+            },
+            Influence {
+                dn: DMatrix::zeros(n, n),
+                phi: DMatrix::zeros(n_body, n),
+            },
+        ];
+        for i in 0..n {
+            for j in 0..n {
+                let it = &self.interactions[i][j];
+                let mut value = [Complex64::new(0.0, 0.0); 2];
+                let mut deriv = [Complex64::new(0.0, 0.0); 2];
+                for side in 0..2 {
+                    let (v, d) = match kernel {
+                        Kernel::Wave(k) => {
+                            let (wv, wd) = wave_integral(&it.wave[side], &terms[i], k);
+                            (
+                                wv + (it.ln_r1[side] - it.ln_r2[side]),
+                                wd + (it.dn_ln_r1[side] - it.dn_ln_r2[side]),
+                            )
+                        }
+                        Kernel::Infinite => (
+                            Complex64::new(it.ln_r1[side] - it.ln_r2[side], 0.0),
+                            Complex64::new(it.dn_ln_r1[side] - it.dn_ln_r2[side], 0.0),
+                        ),
+                        Kernel::Zero => (
+                            Complex64::new(it.ln_r1[side] + it.ln_r2[side], 0.0),
+                            Complex64::new(it.dn_ln_r1[side] + it.dn_ln_r2[side], 0.0),
+                        ),
+                    };
+                    value[side] = v;
+                    deriv[side] = d;
+                }
+                // The jump of the normal derivative on the fluid side.
+                let jump = if i == j && i < n_body {
+                    std::f64::consts::PI
+                } else {
+                    0.0
+                };
+                for (class, sign) in out.iter_mut().zip([1.0, -1.0]) {
+                    let d = deriv[0] + deriv[1] * sign + jump;
+                    class.dn[(i, j)] = if i < n_body {
+                        d
+                    } else {
+                        // Lid rows: (∂/∂z + K − iα) φ = 0.
+                        d + (value[0] + value[1] * sign) * lid_impedance
+                    };
+                    if i < n_body {
+                        class.phi[(i, j)] = value[0] + value[1] * sign;
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    fn solve(&self, kernel: Kernel, omega_rad_s: f64) -> Result<SectionCoefficients, FrankError> {
+        let terms: Vec<Vec<WaveTerms>> = match kernel {
+            Kernel::Wave(k) => self
+                .distances
+                .iter()
+                .map(|row| row.iter().map(|&w| WaveTerms::at(w * k)).collect())
+                .collect(),
+            _ => Vec::new(),
+        };
+        let rho = self.options.rho_kg_m3;
+        let mut added_mass = Matrix3::zeros();
+        let mut damping = Matrix3::zeros();
+        let mut far_field = [Complex64::new(0.0, 0.0); 3];
+        let classes: &[Symmetry] = match kernel {
+            Kernel::Zero => &[Symmetry::Antisymmetric],
+            _ => &[Symmetry::Symmetric, Symmetry::Antisymmetric],
+        };
+        let [symmetric, antisymmetric] = self.assemble(kernel, &terms);
+        for &symmetry in classes {
+            let Influence { dn, phi } = match symmetry {
+                Symmetry::Symmetric => &symmetric,
+                Symmetry::Antisymmetric => &antisymmetric,
+            };
+            let n = dn.nrows();
+            // Right-hand sides: the generalised normals at the midpoints (0 on the lid).
+            let modes: &[SectionMode] = match symmetry {
+                Symmetry::Symmetric => &[SectionMode::Heave],
+                Symmetry::Antisymmetric => &[SectionMode::Sway, SectionMode::Roll],
+            };
+            let mut rhs = DMatrix::<Complex64>::zeros(n, modes.len());
+            for (c, &mode) in modes.iter().enumerate() {
+                for (i, seg) in self.body.iter().enumerate() {
+                    rhs[(i, c)] = Complex64::new(normal(seg, mode), 0.0);
+                }
+            }
+            let sigma = dn
+                .clone()
+                .lu()
+                .solve(&rhs)
+                .ok_or(FrankError::Singular { omega_rad_s })?;
+            let potentials = phi * &sigma;
+            for (c, &mode_j) in modes.iter().enumerate() {
+                for &mode_i in modes {
+                    // ∮ φ_j n_i ds over both halves = 2 × the starboard half.
+                    let integral: Complex64 = self
+                        .body
+                        .iter()
+                        .enumerate()
+                        .map(|(i, seg)| potentials[(i, c)] * (2.0 * normal(seg, mode_i) * seg.len))
+                        .sum();
+                    added_mass[(mode_i as usize, mode_j as usize)] = -rho * integral.re;
+                    if let Kernel::Wave(_) = kernel {
+                        damping[(mode_i as usize, mode_j as usize)] =
+                            rho * omega_rad_s * integral.im;
+                    }
+                }
+                if let Kernel::Wave(k) = kernel {
+                    far_field[mode_j as usize] =
+                        self.far_field_amplitude(k, symmetry, sigma.column(c).as_slice());
+                }
+            }
+        }
+        if let Kernel::Zero = kernel {
+            added_mass[(1, 1)] = f64::INFINITY;
+        }
+        Ok(SectionCoefficients {
+            omega_rad_s,
+            roll_axis_z_m: 0.0,
+            added_mass,
+            damping,
+            far_field,
+        })
+    }
+
+    /// A of φ → A e^{−Kz} e^{−iKy} (y → +∞): 2πi Σ σ_j ∫ e^{−Kζ} (e^{iKη} ± e^{−iKη}) ds
+    /// over the body and lid segments.
+    fn far_field_amplitude(&self, k: f64, symmetry: Symmetry, sigma: &[Complex64]) -> Complex64 {
+        let sign = symmetry.port_sign();
+        let integral: Complex64 = self
+            .body
+            .iter()
+            .chain(&self.lid)
+            .zip(sigma)
+            .map(|(seg, &s)| {
+                let port = seg.port();
+                s * (exp_integral(seg, k) + exp_integral(&port, k) * sign)
+            })
+            .sum();
+        Complex64::new(0.0, 2.0 * std::f64::consts::PI) * integral
+    }
+}
+
+/// ∫ e^{K(−ζ + iη)} ds over a straight segment, in closed form.
+fn exp_integral(seg: &Segment, k: f64) -> Complex64 {
+    let ka = Complex64::new(-k * seg.a[1], k * seg.a[0]);
+    let kb = Complex64::new(-k * seg.b[1], k * seg.b[0]);
+    let beta = Complex64::new(-k * seg.t[1], k * seg.t[0]);
+    (kb.exp() - ka.exp()) / beta
+}
+
+/// The generalised normal of a mode at a segment midpoint, roll about the waterline.
+fn normal(seg: &Segment, mode: SectionMode) -> f64 {
+    match mode {
+        SectionMode::Sway => seg.n[0],
+        SectionMode::Heave => seg.n[1],
+        SectionMode::Roll => seg.mid[0] * seg.n[1] - seg.mid[1] * seg.n[0],
+    }
+}
+
+/// Set up the wave-part integration of `seg` seen from field point `p` (derivative along
+/// `dir`); `ends` are the indices of its end nodes in `w`, to which the split point (if
+/// any) is appended.
+fn wave_link(
+    p: [f64; 2],
+    dir: [f64; 2],
+    seg: &Segment,
+    ends: [usize; 2],
+    w: &mut Vec<Complex64>,
+) -> WaveLink {
+    let factors = |sigma: f64| {
+        let c_bar = Complex64::new(-seg.t[1], sigma * seg.t[0]);
+        let d = Complex64::new(-dir[1], sigma * dir[0]);
+        (c_bar, d)
+    };
+    let xa = p[0] - seg.a[0];
+    let xb = p[0] - seg.b[0];
+    let [start, end] = ends;
+    if xa * xb < 0.0 {
+        // The segment crosses y = y_P: split it there.
+        let s = xa / (xa - xb);
+        let zeta = seg.a[1] + s * (seg.b[1] - seg.a[1]);
+        let split = w.len();
+        w.push(Complex64::new(-(p[1] + zeta), 0.0));
+        let (c0, d0) = factors(xa.signum());
+        let (c1, d1) = factors(xb.signum());
+        WaveLink {
+            start,
+            end,
+            split: Some(split),
+            c_bar: [c0, c1],
+            d: [d0, d1],
+        }
+    } else {
+        // One sign on the whole segment (an end on y = y_P takes the other end's sign).
+        let sigma = if xa + xb >= 0.0 { 1.0 } else { -1.0 };
+        let (c, d) = factors(sigma);
+        WaveLink {
+            start,
+            end,
+            split: None,
+            c_bar: [c, c],
+            d: [d, d],
+        }
+    }
+}
+
+/// The wave part of ∫ G ds and of ∫ ∂G/∂n ds over one segment, as time-harmonic complex
+/// numbers (real part: −2 Re f terms; imaginary part: the standing-wave term).
+fn wave_integral(link: &WaveLink, terms: &[WaveTerms], k: f64) -> (Complex64, Complex64) {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let a = &terms[link.start];
+    let b = &terms[link.end];
+    // Value: Σ over pieces of (F_end − F_start) c̄ / K.
+    let (big_f, exp) = match link.split {
+        Some(s) => {
+            let m = &terms[s];
+            (
+                (m.antiderivative - a.antiderivative) * link.c_bar[0]
+                    + (b.antiderivative - m.antiderivative) * link.c_bar[1],
+                (m.exp - a.exp) * link.c_bar[0] + (b.exp - m.exp) * link.c_bar[1],
+            )
+        }
+        None => (
+            (b.antiderivative - a.antiderivative) * link.c_bar[0],
+            (b.exp - a.exp) * link.c_bar[0],
+        ),
+    };
+    let value = Complex64::new(-2.0 * big_f.re / k, two_pi * exp.re / k);
+    // Derivative: the split-point terms cancel exactly (module docs of green2d).
+    let f_part = b.value * link.d[1] * link.c_bar[1] - a.value * link.d[0] * link.c_bar[0];
+    let e_part = b.exp * link.d[1] * link.c_bar[1] - a.exp * link.d[0] * link.c_bar[0];
+    let deriv = Complex64::new(-2.0 * f_part.re, two_pi * e_part.re);
+    (value, deriv)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    const RHO: f64 = 1025.0;
+    const G: f64 = 9.81;
+
+    fn options(irregular: IrregularFrequencies) -> FrankOptions {
+        FrankOptions {
+            rho_kg_m3: RHO,
+            g_m_s2: G,
+            irregular,
+        }
+    }
+
+    fn solver(contour: &SectionContour) -> FrankSection {
+        FrankSection::new(contour, options(IrregularFrequencies::Lid)).unwrap()
+    }
+
+    /// Segments on the half semicircle for the comparisons with published curves: the
+    /// method converges as 1/N (the same rate as a constant-strength source method on a
+    /// full circle in unbounded fluid), about +0.5 % on a₃₃(∞) at 64.
+    const SEMICIRCLE_SEGMENTS: usize = 64;
+
+    /// ω from the non-dimensional frequency x = ω√(L/g).
+    fn omega_from(x: f64, length_m: f64) -> f64 {
+        x * (G / length_m).sqrt()
+    }
+
+    /// Digitisation uncertainty of the abscissa of a curve read off a printed figure.
+    const X_UNCERTAINTY: f64 = 0.003;
+
+    /// Relative errors of a computed curve against reference points, with the worst.
+    /// Each point's error is the smallest over x and x ± [`X_UNCERTAINTY`], so that a
+    /// steep stretch of the curve is not failed for the reading error of its abscissa.
+    fn compare(label: &str, reference: &[(f64, f64)], computed: impl Fn(f64) -> f64) -> f64 {
+        let mut worst: f64 = 0.0;
+        for &(x, want) in reference {
+            let got = computed(x);
+            let err = (got - want) / want;
+            let err_shifted = [x - X_UNCERTAINTY, x + X_UNCERTAINTY]
+                .iter()
+                .map(|&xs| ((computed(xs) - want) / want).abs())
+                .fold(err.abs(), f64::min);
+            eprintln!(
+                "{label}: x {x:.4} computed {got:.4} reference {want:.4} error {:+.2} % \
+                 (within the x reading error: {:.2} %)",
+                100.0 * err,
+                100.0 * err_shifted
+            );
+            worst = worst.max(err_shifted);
+        }
+        eprintln!("{label}: worst {:.2} %", 100.0 * worst);
+        worst
+    }
+
+    /// Semicircle R in heave against Vugts (1968), whose theoretical curves are Ursell's
+    /// multipole solution (Ursell 1949, Porter 1960). The points are Vugts's curve for
+    /// the circular cylinder as digitised by R. Castro (`azz_analytical.csv`,
+    /// `bzz_analytical.csv` of rodpcastro.github.io, post "Removing irregular
+    /// frequencies", 2025), copied by hand to four digits: x = ω√(R/g),
+    /// a₃₃/(ρπR²/2) and b₃₃/(ρπR²/2)·√(R/g), over 0.09 ≤ ω²R/g ≤ 2.1. The digitisation
+    /// of a printed figure is itself good to about 1 % in y and 0.003 in x (the latter is
+    /// allowed for, see `compare`). No table of these values was at hand: the tabulated
+    /// numbers of Porter (1960) and Frank (1967) should replace these when available.
+    #[test]
+    #[allow(clippy::approx_constant)] // 0.7071 is a digitised abscissa, not 1/√2
+    fn val_semicircle_heave_against_vugts() {
+        let r = 1.0;
+        let sec = solver(&SectionContour::semicircle(r, SEMICIRCLE_SEGMENTS).unwrap());
+        let m = RHO * PI * r * r / 2.0;
+        let added = [
+            (0.3093, 1.4341),
+            (0.3744, 1.1951),
+            (0.4719, 0.9367),
+            (0.5694, 0.7687),
+            (0.6440, 0.6912),
+            (0.7705, 0.6137),
+            (0.8871, 0.5943),
+            (1.0103, 0.6072),
+            (1.1529, 0.6395),
+            (1.2630, 0.6783),
+            (1.4055, 0.7235),
+        ];
+        let damping = [
+            (0.3254, 0.5461),
+            (0.4079, 0.5976),
+            (0.5128, 0.6173),
+            (0.6083, 0.6080),
+            (0.7071, 0.5699),
+            (0.8283, 0.5062),
+            (0.9655, 0.4138),
+            (1.0804, 0.3405),
+            (1.1888, 0.2736),
+            (1.3196, 0.2100),
+            (1.4375, 0.1591),
+        ];
+        let a = compare("semicircle a33", &added, |x| {
+            sec.coefficients(omega_from(x, r)).unwrap().added_mass[(1, 1)] / m
+        });
+        let b = compare("semicircle b33", &damping, |x| {
+            sec.coefficients(omega_from(x, r)).unwrap().damping[(1, 1)] / m * (r / G).sqrt()
+        });
+        assert!(a < 0.03 && b < 0.03, "worst errors a {a}, b {b}");
+    }
+
+    /// Semicircle R in sway against Vugts (1968), as above (`axx_analytical.csv`,
+    /// `bxx_analytical.csv`): x = ω√(R/g), a₂₂/(ρπR²/2), b₂₂/(ρπR²/2)·√(R/g). Damping
+    /// points below 0.25 are left out: there the curve rises steeply from zero and the
+    /// reading error of the figure is a large fraction of the value.
+    #[test]
+    fn val_semicircle_sway_against_vugts() {
+        let r = 1.0;
+        let sec = solver(&SectionContour::semicircle(r, SEMICIRCLE_SEGMENTS).unwrap());
+        let m = RHO * PI * r * r / 2.0;
+        let added = [
+            (0.3235, 1.1533),
+            (0.4044, 1.2442),
+            (0.5014, 1.3028),
+            (0.5919, 1.2384),
+            (0.6890, 1.0446),
+            (0.8119, 0.7150),
+            (0.9445, 0.4566),
+            (1.0675, 0.3146),
+            (1.1969, 0.2374),
+            (1.3327, 0.1991),
+        ];
+        let damping = [
+            (0.5433, 0.2598),
+            (0.6507, 0.4932),
+            (0.7488, 0.6627),
+            (0.8662, 0.7524),
+            (0.9585, 0.7557),
+            (1.0540, 0.7272),
+            (1.1815, 0.6667),
+            (1.3154, 0.5935),
+            (1.4078, 0.5425),
+        ];
+        let a = compare("semicircle a22", &added, |x| {
+            sec.coefficients(omega_from(x, r)).unwrap().added_mass[(0, 0)] / m
+        });
+        let b = compare("semicircle b22", &damping, |x| {
+            sec.coefficients(omega_from(x, r)).unwrap().damping[(0, 0)] / m * (r / G).sqrt()
+        });
+        assert!(a < 0.03 && b < 0.03, "worst errors a {a}, b {b}");
+    }
+}

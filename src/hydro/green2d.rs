@@ -1,0 +1,466 @@
+//! The two-dimensional pulsating source under a free surface in deep water, and the
+//! exponential integral E₁ of complex argument it is built from.
+//!
+//! ## Axes and the Green function
+//! The section plane is (y, z) with y horizontal and z **downward** from the mean free
+//! surface (the engine's body axes, design.md §2), so the fluid is z > 0. Time dependence
+//! is e^{iωt} (the engine's phasor convention, docs/CONVENTIONS.md) and K = ω²/g is the
+//! deep-water wave number. The free-surface condition is ∂φ/∂z + Kφ = 0 on z = 0 and
+//! radiated waves go as e^{−Kz} e^{−iK|y|}.
+//!
+//! For a source of unit strength at (η, ζ), ζ ≥ 0, normalised so that G ~ ln r near it,
+//!
+//! ```text
+//! G = ln(r₁/r₂) − 2 Re[ e^q (E₁(q) + iπ) ] + i·2π Re[e^q],   q = K(−(z + ζ) + i|y − η|),
+//! ```
+//!
+//! with r₁ the distance to the source and r₂ to its image (η, −ζ). The first "Re" acts on
+//! the complex variable q, the "i" in front of 2π is the time-harmonic one: the two are
+//! kept apart by evaluating each part separately. The derivation follows Wehausen &
+//! Laitone (1960, eq. 13.17) written for z down: the principal-value wave integral
+//! −2 PV∫₀^∞ e^{−k(z+ζ)} cos k(y−η)/(k − K) dk equals −2 Re[e^q (E₁(q) + iπ)] for q in
+//! the closed second quadrant, and the standing wave i·2π e^{−K(z+ζ)} cos K(y−η) makes G
+//! outgoing: G → 2πi e^{−K(z+ζ)} e^{−iK|y−η|} as |y| → ∞. The limits are ln r₁ − ln r₂
+//! (φ = 0 on the surface) as K → ∞ and ln r₁ + ln r₂ + 2 ln K + const (a rigid lid)
+//! as K → 0.
+//!
+//! ## Integration over a straight segment
+//! Along a straight segment on which y − η keeps its sign σ, q is a linear function of
+//! the arc length s: dq/ds = K c with c = −(t_ζ + iσ t_η) (t the unit tangent, |c| = 1).
+//! Since d/dq [e^q (E₁(q) + iπ) + ln q] = e^q (E₁(q) + iπ), the wave part integrates in
+//! closed form from the values at the segment ends (Frank 1967 does the same with the real
+//! and imaginary parts). A segment that crosses y = η is split there. The field-point
+//! derivatives of the integral need f(q) = e^q (E₁(q) + iπ) at the ends only; the terms
+//! at a split point cancel exactly (f is real there), which also removes the only point
+//! where f is singular (q = 0, a source segment on the free surface seen from its own
+//! midpoint).
+//!
+//! ## E₁
+//! [`exp1`] uses the power series E₁(z) = −γ − ln z + Σ (−1)^{n+1} zⁿ/(n·n!) for
+//! |z| ≤ 5 and near the negative real axis (Re z < −2|Im z|, |z| < 40, where the series
+//! terms do not cancel), the asymptotic series e^z E₁(z) ~ Σ (−1)ⁿ n!/z^{n+1} for
+//! |z| ≥ 40, and the continued fraction e^z E₁(z) = 1/(z + 1 − 1/(z + 3 − 4/(z + 5 − …)))
+//! (modified Lentz) elsewhere: the region split of Zhang & Jin (1996, routine `E1Z`). The
+//! branch cut is the negative real axis; on it, an imaginary part +0 gives the limit from
+//! above, E₁(−x + i0) = −Ei(x) − iπ.
+//!
+//! ## References
+//! - W. Frank, "Oscillation of cylinders in or below the free surface of deep fluids",
+//!   NSRDC report 2375, 1967.
+//! - J. V. Wehausen, E. V. Laitone, "Surface waves", Handbuch der Physik IX, 1960, §13.
+//! - S. Zhang, J. Jin, *Computation of special functions*, Wiley 1996, §19.
+//! - M. Abramowitz, I. A. Stegun, *Handbook of mathematical functions*, 1964, 5.1.11,
+//!   5.1.22, 5.1.51.
+
+use rustfft::num_complex::Complex64;
+
+/// Euler's constant γ.
+pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+
+/// Relative size of the last term kept in the series and continued fraction: one unit in
+/// the last place of an `f64`.
+const TOLERANCE: f64 = 1.0e-16;
+
+/// Below this modulus the power series converges in at most 40 terms without cancellation.
+const SERIES_RADIUS: f64 = 5.0;
+
+/// Above this modulus the asymptotic series is accurate to e^{−40} ≈ 4e−18.
+const ASYMPTOTIC_RADIUS: f64 = 40.0;
+
+/// Terms of the power series kept in [`EIN_COEFFICIENTS`]: enough for |z| < 40 (the
+/// largest modulus the series is used at) to reach [`TOLERANCE`].
+const EIN_TERMS: usize = 160;
+
+/// The Taylor coefficients (−1)^{n+1}/(n·n!) of Ein, n = 1 … [`EIN_TERMS`].
+const EIN_COEFFICIENTS: [f64; EIN_TERMS] = ein_coefficients();
+
+const fn ein_coefficients() -> [f64; EIN_TERMS] {
+    let mut c = [0.0; EIN_TERMS];
+    let mut inv_factorial = 1.0;
+    let mut n = 1;
+    while n <= EIN_TERMS {
+        inv_factorial /= n as f64;
+        let sign = if n % 2 == 1 { 1.0 } else { -1.0 };
+        c[n - 1] = sign * inv_factorial / n as f64;
+        n += 1;
+    }
+    c
+}
+
+/// Ein(z) = Σ_{n≥1} (−1)^{n+1} zⁿ/(n·n!) = E₁(z) + ln z + γ, an entire function.
+///
+/// The degree is the first n whose term bound rⁿ/(n·n!) falls below [`TOLERANCE`]·r
+/// (r = |z|, Ein(z) ≈ z for small z and is larger elsewhere in the series region), and
+/// the polynomial is evaluated by Horner's rule.
+fn ein_series(z: Complex64) -> Complex64 {
+    let r = z.norm();
+    let mut bound = r; // rⁿ/n!
+    let mut degree = 1;
+    while degree < EIN_TERMS {
+        let next = degree + 1;
+        bound *= r / next as f64;
+        if bound / (next as f64) <= TOLERANCE * r {
+            degree = next;
+            break;
+        }
+        degree = next;
+    }
+    let mut sum = Complex64::new(EIN_COEFFICIENTS[degree - 1], 0.0);
+    for &c in EIN_COEFFICIENTS[..degree - 1].iter().rev() {
+        sum = sum * z + c;
+    }
+    sum * z
+}
+
+/// e^z E₁(z) by the continued fraction (modified Lentz), for |z| > 5 away from the
+/// negative real axis.
+fn scaled_e1_continued_fraction(z: Complex64) -> Complex64 {
+    let tiny = Complex64::new(1.0e-300, 0.0);
+    // f = 1/(b₁ + a₂/(b₂ + a₃/(b₃ + …))), b_n = z + 2n − 1, a_n = −(n − 1)².
+    let b1 = z + 1.0;
+    let mut f = if b1.norm() == 0.0 { tiny } else { b1 };
+    let mut c = f;
+    let mut d = Complex64::new(0.0, 0.0);
+    for n in 2..2000_u32 {
+        let nf = f64::from(n);
+        let a = -(nf - 1.0) * (nf - 1.0);
+        let b = z + (2.0 * nf - 1.0);
+        d = b + a * d;
+        if d.norm() == 0.0 {
+            d = tiny;
+        }
+        c = b + a / c;
+        if c.norm() == 0.0 {
+            c = tiny;
+        }
+        d = d.inv();
+        let delta = c * d;
+        f *= delta;
+        if (delta - 1.0).norm_sqr() <= TOLERANCE * TOLERANCE {
+            break;
+        }
+    }
+    f.inv()
+}
+
+/// e^z E₁(z) by the asymptotic series, for |z| ≥ 40.
+fn scaled_e1_asymptotic(z: Complex64) -> Complex64 {
+    let inv = z.inv();
+    let mut term = inv;
+    let mut sum = inv;
+    for n in 1..100_u32 {
+        let next = term * (-f64::from(n)) * inv;
+        if next.norm() > term.norm() {
+            break;
+        }
+        term = next;
+        sum += term;
+        if term.norm() <= TOLERANCE * sum.norm() {
+            break;
+        }
+    }
+    sum
+}
+
+/// Whether the power series is the method of choice at z.
+fn use_series(z: Complex64) -> bool {
+    let r = z.norm();
+    r <= SERIES_RADIUS || (z.re < -2.0 * z.im.abs() && r < ASYMPTOTIC_RADIUS)
+}
+
+/// The exponential integral E₁(z) = ∫_z^∞ e^{−t}/t dt, principal branch (cut along the
+/// negative real axis; an imaginary part of +0 there gives the limit from above).
+/// Infinite at z = 0.
+#[must_use]
+pub fn exp1(z: Complex64) -> Complex64 {
+    if z.norm() == 0.0 {
+        return Complex64::new(f64::INFINITY, 0.0);
+    }
+    if use_series(z) {
+        ein_series(z) - EULER_GAMMA - z.ln()
+    } else if z.norm() >= ASYMPTOTIC_RADIUS {
+        scaled_e1_asymptotic(z) * (-z).exp()
+    } else {
+        scaled_e1_continued_fraction(z) * (-z).exp()
+    }
+}
+
+/// e^z E₁(z), without the overflow of the two factors for large |z|.
+#[must_use]
+pub fn exp1_scaled(z: Complex64) -> Complex64 {
+    if z.norm() == 0.0 {
+        return Complex64::new(f64::INFINITY, 0.0);
+    }
+    if use_series(z) {
+        (ein_series(z) - EULER_GAMMA - z.ln()) * z.exp()
+    } else if z.norm() >= ASYMPTOTIC_RADIUS {
+        scaled_e1_asymptotic(z)
+    } else {
+        scaled_e1_continued_fraction(z)
+    }
+}
+
+/// The wave-part functions of the Green function at one point q of the closed second
+/// quadrant (Re q ≤ 0, Im q ≥ 0).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WaveTerms {
+    /// F(q) = e^q (E₁(q) + iπ) + ln q, the antiderivative of f; finite at q = 0
+    /// (F(0) = −γ + iπ).
+    pub antiderivative: Complex64,
+    /// f(q) = e^q (E₁(q) + iπ); infinite at q = 0.
+    pub value: Complex64,
+    /// e^q.
+    pub exp: Complex64,
+}
+
+impl WaveTerms {
+    /// Evaluate F, f and e^q at q.
+    #[must_use]
+    pub fn at(q: Complex64) -> WaveTerms {
+        let i_pi = Complex64::new(0.0, std::f64::consts::PI);
+        let exp = q.exp();
+        if q.norm() == 0.0 {
+            return WaveTerms {
+                antiderivative: Complex64::new(-EULER_GAMMA, std::f64::consts::PI),
+                value: Complex64::new(f64::INFINITY, 0.0),
+                exp,
+            };
+        }
+        if use_series(q) {
+            // E₁ + ln q = Ein − γ: no cancellation of the two logarithms near q = 0.
+            let ein = ein_series(q);
+            let ln_q = q.ln();
+            let value = exp * (ein - EULER_GAMMA - ln_q + i_pi);
+            let antiderivative = exp * (ein - EULER_GAMMA + i_pi) + (1.0 - exp) * ln_q;
+            WaveTerms {
+                antiderivative,
+                value,
+                exp,
+            }
+        } else {
+            let value = exp1_scaled(q) + i_pi * exp;
+            WaveTerms {
+                antiderivative: value + q.ln(),
+                value,
+                exp,
+            }
+        }
+    }
+}
+
+/// The Green function of the module docs and its gradient with respect to the field
+/// point, at a single pair of points (used to check the integrals and in tests).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointGreen {
+    /// G (time-harmonic complex: real part in phase with the source strength).
+    pub value: Complex64,
+    /// ∂G/∂y at the field point.
+    pub d_dy: Complex64,
+    /// ∂G/∂z at the field point.
+    pub d_dz: Complex64,
+}
+
+/// G and its gradient for a source at (η, ζ) = `source_m` and a field point (y, z) =
+/// `field_m`, both with z down from the free surface, at wave number `k_per_m` > 0.
+#[must_use]
+pub fn green_at(field_m: [f64; 2], source_m: [f64; 2], k_per_m: f64) -> PointGreen {
+    let [y, z] = field_m;
+    let [eta, zeta] = source_m;
+    let dy = y - eta;
+    let sigma = if dy >= 0.0 { 1.0 } else { -1.0 };
+    let r1_sq = dy * dy + (z - zeta) * (z - zeta);
+    let r2_sq = dy * dy + (z + zeta) * (z + zeta);
+    let rankine = 0.5 * (r1_sq / r2_sq).ln();
+    let rankine_dy = dy / r1_sq - dy / r2_sq;
+    let rankine_dz = (z - zeta) / r1_sq - (z + zeta) / r2_sq;
+    let q = Complex64::new(-k_per_m * (z + zeta), k_per_m * dy.abs());
+    let w = WaveTerms::at(q);
+    // ∂q/∂y = iσK, ∂q/∂z = −K; d/dq f = f − 1/q.
+    let df = w.value - q.inv();
+    let dq_dy = Complex64::new(0.0, sigma * k_per_m);
+    let dq_dz = Complex64::new(-k_per_m, 0.0);
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let value = Complex64::new(rankine - 2.0 * w.value.re, two_pi * w.exp.re);
+    let d_dy = Complex64::new(
+        rankine_dy - 2.0 * (df * dq_dy).re,
+        two_pi * (w.exp * dq_dy).re,
+    );
+    let d_dz = Complex64::new(
+        rankine_dz - 2.0 * (df * dq_dz).re,
+        two_pi * (w.exp * dq_dz).re,
+    );
+    PointGreen { value, d_dy, d_dz }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn c(re: f64, im: f64) -> Complex64 {
+        Complex64::new(re, im)
+    }
+
+    fn assert_close(got: Complex64, want: Complex64, rel: f64) {
+        let err = (got - want).norm() / want.norm();
+        assert!(err < rel, "got {got}, want {want}, relative error {err:e}");
+    }
+
+    /// E₁ against values computed with 30 significant digits (mpmath 1.3 `e1`), copied
+    /// by hand, one or more in each region of the evaluation: series, continued fraction,
+    /// asymptotic series and the series near the negative real axis, and on the cut
+    /// approached from above. Abramowitz & Stegun Table 5.1 gives E₁(1) = 0.219383934.
+    #[test]
+    #[allow(clippy::excessive_precision)] // the reference digits as printed
+    fn val_exp1_against_reference_values() {
+        let cases = [
+            (c(1.0, 0.0), c(0.219_383_934_395_520_27, 0.0)),
+            (
+                c(0.5, 0.5),
+                c(0.257_866_457_137_983_8, -0.396_690_435_455_815_21),
+            ),
+            (
+                c(0.0, 1.0),
+                c(-0.337_403_922_900_968_13, -0.624_713_256_427_713_6),
+            ),
+            (
+                c(-1.0, 0.0),
+                c(-1.895_117_816_355_936_8, -std::f64::consts::PI),
+            ),
+            (
+                c(-3.0, 0.5),
+                c(-9.383_603_509_330_943_4, 0.129_212_970_084_629_77),
+            ),
+            (
+                c(-10.0, 0.0),
+                c(-2_492.228_976_241_877_8, -std::f64::consts::PI),
+            ),
+            (
+                c(-10.0, 2.0),
+                c(485.050_541_107_552_01, 2_371.677_396_345_650_3),
+            ),
+            (
+                c(0.0, 5.0),
+                c(0.190_029_749_656_643_88, -0.020_865_081_850_222_482),
+            ),
+            (
+                c(-20.0, 1.0),
+                c(-14_940_241.028_177_593, 20_762_891.660_880_791),
+            ),
+            (
+                c(-30.0, 10.0),
+                c(338_477_774_418.380_34, -83_706_389_996.056_852),
+            ),
+            (c(25.0, 0.0), c(5.348_899_755_340_216_6e-13, 0.0)),
+            (
+                c(-0.01, 0.02),
+                c(3.213_311_176_702_925_7, -2.014_344_049_413_136_9),
+            ),
+            (
+                c(-50.0, 0.1),
+                c(-1.053_486_748_503_032e20, 1.035_281_416_150_167_4e19),
+            ),
+            (
+                c(8.0, 8.0),
+                c(-2.147_401_360_421_374_9e-5, -1.779_923_890_452_264_8e-5),
+            ),
+            (
+                c(-4.0, 4.0),
+                c(10.578_713_967_887_737, 1.055_354_874_085_336),
+            ),
+        ];
+        for (z, want) in cases {
+            assert_close(exp1(z), want, 1e-12);
+            assert_close(exp1_scaled(z), want * z.exp(), 1e-12);
+        }
+    }
+
+    /// The regions meet without a jump: E₁ is analytic off the cut.
+    #[test]
+    fn inv_exp1_continuous_across_region_boundaries() {
+        for &(re, im) in &[
+            (-4.0, 3.0),
+            (3.0, 4.0),
+            (-8.0, 4.0),
+            (-35.0, 20.0),
+            (0.0, 40.0),
+        ] {
+            let z = c(re, im);
+            let dir = z / z.norm();
+            let inside = exp1_scaled(z * (1.0 - 1e-9));
+            let outside = exp1_scaled(z * (1.0 + 1e-9));
+            assert_close(inside, outside, 1e-7);
+            // Along the boundary too (angular step).
+            let turned = exp1_scaled(z + dir * c(0.0, 1e-9));
+            assert_close(turned, inside, 1e-7);
+        }
+    }
+
+    /// F is the antiderivative of f: a central difference of F along a ray in the second
+    /// quadrant equals f.
+    #[test]
+    fn inv_wave_antiderivative() {
+        for &(re, im) in &[
+            (-0.3, 0.4),
+            (-2.0, 1.0),
+            (-6.0, 3.0),
+            (-0.5, 7.0),
+            (-45.0, 5.0),
+        ] {
+            let q = c(re, im);
+            let h = c(1e-5, 1e-5) * q.norm();
+            let num = (WaveTerms::at(q + h).antiderivative - WaveTerms::at(q - h).antiderivative)
+                / (2.0 * h);
+            assert_close(num, WaveTerms::at(q).value, 1e-6);
+        }
+        let at0 = WaveTerms::at(c(0.0, 0.0)).antiderivative;
+        assert_relative_eq!(at0.re, -EULER_GAMMA, epsilon = 1e-15);
+        let near0 = WaveTerms::at(c(-1e-12, 1e-12)).antiderivative;
+        assert_close(near0, at0, 1e-9);
+    }
+
+    /// G is harmonic, satisfies ∂G/∂z + KG = 0 on z = 0, is symmetric in its two points
+    /// and radiates outgoing waves 2πi e^{−K(z+ζ)} e^{−iK|y−η|}; its analytic gradient
+    /// matches finite differences.
+    #[test]
+    fn inv_green_function_satisfies_the_boundary_value_problem() {
+        let k = 0.8;
+        let src = [0.3, 0.7];
+        // Free surface: G_z + K G = 0 at z = 0.
+        for &y in &[-3.0, -0.2, 0.3, 1.1, 4.0] {
+            let g = green_at([y, 0.0], src, k);
+            let residual = g.d_dz + k * g.value;
+            assert!(
+                residual.norm() < 1e-10 * g.d_dz.norm().max(1.0),
+                "y {y}: {residual}"
+            );
+        }
+        // Laplace and the gradient, by finite differences.
+        let h = 1e-4;
+        for &p in &[[1.0, 0.5], [-0.6, 1.4], [0.3, 2.5], [2.0, 0.05]] {
+            let g = green_at(p, src, k);
+            let gp = |dy: f64, dz: f64| green_at([p[0] + dy, p[1] + dz], src, k).value;
+            let dy = (gp(h, 0.0) - gp(-h, 0.0)) / (2.0 * h);
+            let dz = (gp(0.0, h) - gp(0.0, -h)) / (2.0 * h);
+            assert!((g.d_dy - dy).norm() < 1e-6 * dy.norm().max(1.0), "{dy}");
+            assert!((g.d_dz - dz).norm() < 1e-6 * dz.norm().max(1.0), "{dz}");
+            let lap =
+                (gp(h, 0.0) + gp(-h, 0.0) + gp(0.0, h) + gp(0.0, -h) - 4.0 * g.value) / (h * h);
+            assert!(lap.norm() < 1e-4, "Laplacian {lap} at {p:?}");
+            // Reciprocity.
+            let swapped = green_at(src, p, k).value;
+            assert_close(swapped, g.value, 1e-12);
+        }
+        // Radiation: far away G is the outgoing wave alone.
+        for &y in &[200.0, -250.0] {
+            let z = 0.4;
+            let g = green_at([y, z], src, k).value;
+            let phase = -k * (y - src[0]).abs();
+            let want = Complex64::new(0.0, 2.0 * std::f64::consts::PI)
+                * (-k * (z + src[1])).exp()
+                * Complex64::new(phase.cos(), phase.sin());
+            // The local part decays as 1/(K|y|)².
+            assert!((g - want).norm() < 1e-3, "y {y}: {g} vs {want}");
+        }
+    }
+}
