@@ -401,10 +401,12 @@ fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
 /// The imaginary part ε of the lid condition (∂/∂z + K(1 − iε)) φ = 0 (module docs).
 /// Any ε ≠ 0 makes the interior problem uniquely solvable; the lid condition cannot match
 /// the hull's at the waterline corner, which costs an error of order ε·h (h the segment
-/// length there), while a small ε leaves the interior resonance lightly damped. With 0.3
-/// the first irregular frequency of a B/T = 2 rectangle leaves no visible trace at 24
-/// segments and the lid changes the coefficients away from it by less than 1 % (tests).
-pub const LID_DAMPING: f64 = 0.3;
+/// length there), while a small ε leaves the interior resonances lightly damped, and at
+/// high frequency, where they crowd, their leakage dominates. ε = 1 balances the two:
+/// on a semicircle at ω²R/g = 2 (32 segments) the energy imbalance is −5.4 % at
+/// ε = 0.1, −2.6 % at 0.3, +1.0 % at 1 and +4.9 % at 3; the first irregular frequency
+/// of a B/T = 2 rectangle leaves no visible trace (tests).
+pub const LID_DAMPING: f64 = 1.0;
 
 /// How the irregular frequencies of the source method are handled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -1270,5 +1272,405 @@ mod tests {
             sec.coefficients(omega_from(x, r)).unwrap().damping[(0, 0)] / m * (r / G).sqrt()
         });
         assert!(a < 0.03 && b < 0.03, "worst errors a {a}, b {b}");
+    }
+
+    /// The RoPax of `configs/hulls/ropax_offsets.csv` at its design draught 6.1 m,
+    /// closed at 15 m: the station nearest midships (x = Lpp/2 = 79 m), refined to
+    /// `segments`.
+    fn ropax_midship(segments: usize) -> SectionContour {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("configs/hulls/ropax_offsets.csv");
+        let offsets = crate::hull::offsets::read_offsets(&path).unwrap();
+        let hull = crate::hull::Hull::from_offsets(&offsets, 15.0, &path).unwrap();
+        let station = hull
+            .sections
+            .iter()
+            .min_by(|a, b| (a.x_ap_m - 79.0).abs().total_cmp(&(b.x_ap_m - 79.0).abs()))
+            .unwrap();
+        SectionContour::from_hull_section(station, 6.1)
+            .unwrap()
+            .refined(segments)
+    }
+
+    /// Infinite frequency, φ = 0 on the free surface: the semicircle and its image form
+    /// a circle. In heave the circle translates rigidly, a₃₃(∞) = ½ρπR² (Newman 1977,
+    /// §4.13). In sway the lower half moves +y and the upper half −y: with
+    /// φ = Σ aₙ sin(nθ)/rⁿ (odd in z) and ∂φ/∂r = cos θ·sign(sin θ) on r = R the even
+    /// n carry bₙ = 4n/(π(n² − 1)), and a₂₂(∞) = (8ρR²/π) Σ_{m≥1} 2m/(4m² − 1)² =
+    /// 2ρR²/π (the series telescopes to ¼), i.e. a₂₂(∞)/(½ρπR²) = 4/π² = 0.4053.
+    /// A rectangle B/T = 2 doubles into a square translating across a side:
+    /// DNV-RP-H103 (2011) Table A-1 gives C_A = 1.51 for b/a = 1, so
+    /// a₃₃(∞) = 1.51·½ρπ(B/2)².
+    #[test]
+    fn val_infinite_frequency_added_mass() {
+        let r = 1.0;
+        let semi = solver(&SectionContour::semicircle(r, 64).unwrap())
+            .infinite_frequency()
+            .unwrap();
+        let half_circle = RHO * PI * r * r / 2.0;
+        let e33 = semi.added_mass[(1, 1)] / half_circle - 1.0;
+        let e22 = semi.added_mass[(0, 0)] / (2.0 * RHO * r * r / PI) - 1.0;
+        let (b, t) = (2.0, 1.0);
+        let rect = solver(&SectionContour::rectangle(b, t, 64).unwrap())
+            .infinite_frequency()
+            .unwrap();
+        let e_rect = rect.added_mass[(1, 1)] / (1.51 * RHO * PI * (b / 2.0).powi(2) / 2.0) - 1.0;
+        eprintln!(
+            "a(∞) errors: semicircle heave {:+.2} %, sway {:+.2} %; rectangle heave {:+.2} %",
+            100.0 * e33,
+            100.0 * e22,
+            100.0 * e_rect
+        );
+        assert!(e33.abs() < 0.01 && e22.abs() < 0.01 && e_rect.abs() < 0.01);
+        assert!(semi.damping.iter().all(|&v| v == 0.0));
+    }
+
+    /// Energy: the damping from the pressure integral equals the energy flux of the
+    /// radiated waves, b = ρω Re(A_i Ā_j) = ρg²Ā²/ω³ per side pair
+    /// ([`SectionCoefficients::far_field_damping`]; Newman 1977 §6.17), for heave,
+    /// sway on a semicircle (ω²R/g ≤ 2), a B/T = 2 rectangle and the RoPax midship
+    /// section (ω²T/g ≤ 1, T the draught: up to ω = 1.27 rad/s for the RoPax), within
+    /// 2 %, 32 segments. The two come from different parts of the solution (the
+    /// near-field potential on the hull, the source strengths' far field) and share
+    /// only the source strengths. Roll about the waterline is printed, not asserted:
+    /// b₄₄ there is a small difference of large sway-like terms (errors up to ~5 % at
+    /// ω²T/g = 1 on the RoPax).
+    #[test]
+    fn inv_energy_balance_pressure_against_far_field() {
+        let cases = [
+            (
+                "semicircle",
+                SectionContour::semicircle(1.0, 32).unwrap(),
+                1.0,
+                2.0,
+            ),
+            (
+                "rectangle",
+                SectionContour::rectangle(2.0, 1.0, 32).unwrap(),
+                1.0,
+                1.0,
+            ),
+            ("ropax", ropax_midship(32), 6.1, 1.0),
+        ];
+        for (name, contour, length_m, xi_max) in cases {
+            let sec = solver(&contour);
+            let mut worst: f64 = 0.0;
+            for xi in [0.05, 0.2, 0.5, 1.0, 1.5, 2.0]
+                .into_iter()
+                .filter(|&x| x <= xi_max)
+            {
+                let c = sec.coefficients((xi * G / length_m).sqrt()).unwrap();
+                let ff = c.far_field_damping(RHO);
+                for (i, mode) in ["sway", "heave", "roll"].iter().enumerate() {
+                    let b = c.damping[(i, i)];
+                    if b.abs() < 1e-9 * c.damping[(0, 0)] * length_m * length_m {
+                        continue; // the semicircle does not radiate in roll
+                    }
+                    let err = (b - ff[(i, i)]) / b;
+                    eprintln!(
+                        "{name} ω²L/g {xi}: {mode} b {b:.5e} far field {:.5e} ({:+.3} %)",
+                        ff[(i, i)],
+                        100.0 * err
+                    );
+                    if *mode == "roll" {
+                        continue; // reported, not asserted (see the doc comment)
+                    }
+                    worst = worst.max(err.abs());
+                    assert!(err.abs() < 0.02, "{name} {mode} ω²L/g {xi}: {err}");
+                }
+            }
+            eprintln!("{name}: worst energy imbalance {:.3} %", 100.0 * worst);
+        }
+    }
+
+    /// Reciprocity and positivity: a₂₄ = a₄₂ and b₂₄ = b₄₂ (Green's theorem; the two
+    /// are computed from different potentials, φ₄ on n₂ and φ₂ on n₄, so they agree
+    /// only to the discretisation error: within 5 % of √(a₂₂a₄₄) at 32 segments),
+    /// diagonal damping ≥ 0 and b₂₄² = b₂₂b₄₄ (rank one; within 8 %, b₄₄ being the
+    /// least accurate), no coupling of heave with
+    /// sway or roll;
+    /// for ω²T/g ≤ 0.8 (beyond, b₄₄ about the waterline loses accuracy, see the energy
+    /// test).
+    #[test]
+    fn inv_symmetric_coefficients_and_positive_damping() {
+        let mut worst_a: f64 = 0.0;
+        let mut worst_b: f64 = 0.0;
+        let mut worst_rank: f64 = 0.0;
+        let mut worst_ff_rank: f64 = 0.0;
+        for contour in [
+            SectionContour::rectangle(2.0, 1.0, 32).unwrap(),
+            ropax_midship(32),
+        ] {
+            let t = contour.draught_m();
+            let sec = solver(&contour);
+            for k in 1..=8 {
+                let xi = 0.1 * k as f64;
+                let c = sec.coefficients((xi * G / t).sqrt()).unwrap();
+                let a = &c.added_mass;
+                let b = &c.damping;
+                let scale_a = (a[(0, 0)] * a[(2, 2)]).sqrt();
+                let scale_b = (b[(0, 0)] * b[(2, 2)]).sqrt();
+                let asym_a = (a[(0, 2)] - a[(2, 0)]).abs() / scale_a;
+                let asym_b = (b[(0, 2)] - b[(2, 0)]).abs() / scale_b;
+                worst_a = worst_a.max(asym_a);
+                worst_b = worst_b.max(asym_b);
+                assert!(asym_a < 0.05, "a24 {} a42 {}", a[(0, 2)], a[(2, 0)]);
+                assert!(asym_b < 0.05, "b24 {} b42 {}", b[(0, 2)], b[(2, 0)]);
+                for i in 0..3 {
+                    assert!(b[(i, i)] >= 0.0, "b{i}{i} = {} at ω²T/g {xi}", b[(i, i)]);
+                }
+                assert!(a[(0, 1)] == 0.0 && a[(1, 2)] == 0.0 && b[(1, 0)] == 0.0);
+                // One outgoing wave per side carries both sway and roll energy, so the
+                // antisymmetric damping block has rank one: b₂₄² = b₂₂ b₄₄ (exactly for
+                // the far-field values, to the discretisation error for the pressure).
+                let rank_one = (b[(0, 2)] / scale_b).powi(2);
+                worst_rank = worst_rank.max((rank_one - 1.0).abs());
+                assert!((rank_one - 1.0).abs() < 0.08, "b24²/(b22 b44) = {rank_one}");
+                let ff = c.far_field_damping(RHO);
+                let ff_rank = ff[(0, 2)].powi(2) / (ff[(0, 0)] * ff[(2, 2)]);
+                worst_ff_rank = worst_ff_rank.max((ff_rank - 1.0).abs());
+                assert!(
+                    (ff_rank - 1.0).abs() < 1e-3,
+                    "far field b24²/(b22 b44) = {ff_rank}"
+                );
+            }
+        }
+        eprintln!(
+            "worst |a24 − a42|/√(a22 a44) {:.2} %, |b24 − b42|/√(b22 b44) {:.2} %, \
+             |b24²/(b22 b44) − 1| {:.2} % (far field {:.1e})",
+            100.0 * worst_a,
+            100.0 * worst_b,
+            100.0 * worst_rank,
+            worst_ff_rank
+        );
+    }
+
+    /// The limits: damping vanishes as ω → 0 in sway and roll (the radiated wave
+    /// amplitude of a horizontal dipole goes as K) and as ω → ∞ in all modes; the
+    /// added mass tends to the infinite-frequency (φ = 0) value as ω → ∞ and to the
+    /// rigid-wall value as ω → 0 in sway; the heave added mass grows without bound as
+    /// ω → 0 (Ursell 1949).
+    #[test]
+    fn inv_frequency_limits() {
+        let (b, t) = (2.0, 1.0);
+        let contour = SectionContour::rectangle(b, t, 32).unwrap();
+        let sec = solver(&contour);
+        let m = RHO * b * t;
+        let omega = |xi: f64| (xi * G / t).sqrt();
+        let inf = sec.infinite_frequency().unwrap();
+        let zero = sec.zero_frequency().unwrap();
+        let low = sec.coefficients(omega(1e-4)).unwrap();
+        let lower = sec.coefficients(omega(1e-5)).unwrap();
+        eprintln!(
+            "ω²T/g 1e-4: b22/(ρBTω) {:.3e}, b44 {:.3e}; a22 {:.5} vs a22(0) {:.5}; a33 {:.4} → {:.4}",
+            low.damping[(0, 0)] / (m * low.omega_rad_s),
+            low.damping[(2, 2)] / (m * low.omega_rad_s),
+            low.added_mass[(0, 0)] / m,
+            zero.added_mass[(0, 0)] / m,
+            low.added_mass[(1, 1)] / m,
+            lower.added_mass[(1, 1)] / m,
+        );
+        assert!(low.damping[(0, 0)] / (m * low.omega_rad_s) < 1e-4);
+        assert!(low.damping[(2, 2)] / (m * low.omega_rad_s) < 1e-4);
+        assert!((low.added_mass[(0, 0)] / zero.added_mass[(0, 0)] - 1.0).abs() < 0.01);
+        assert!((low.added_mass[(2, 2)] / zero.added_mass[(2, 2)] - 1.0).abs() < 0.01);
+        assert!(lower.added_mass[(1, 1)] > low.added_mass[(1, 1)] + 0.5 * m);
+        assert!(zero.added_mass[(1, 1)].is_infinite());
+        let mut previous = f64::INFINITY;
+        let mut b_previous = f64::INFINITY;
+        for xi in [10.0, 30.0, 100.0] {
+            let c = sec.coefficients(omega(xi)).unwrap();
+            let e33 = c.added_mass[(1, 1)] / inf.added_mass[(1, 1)] - 1.0;
+            let e22 = c.added_mass[(0, 0)] / inf.added_mass[(0, 0)] - 1.0;
+            let b_max = (0..3)
+                .map(|i| c.damping[(i, i)] / (m * c.omega_rad_s))
+                .fold(0.0, f64::max);
+            eprintln!(
+                "ω²T/g {xi}: a33/a33(∞) − 1 = {e33:+.4}, a22/a22(∞) − 1 = {e22:+.4}, max b/(ρBTω) {b_max:.2e}"
+            );
+            assert!(e33.abs() < previous, "a33 approaches a33(∞)");
+            previous = e33.abs();
+            assert!(b_max < b_previous, "damping decreases");
+            b_previous = b_max;
+        }
+        assert!(b_previous < 0.01, "b/(ρBTω) below 1 % at ω²T/g = 100");
+        assert!(previous < 0.02, "a33(ω²T/g = 100) within 2 % of a33(∞)");
+    }
+
+    /// The first irregular frequency of a rectangle B × T is the first symmetric sloshing
+    /// mode of the interior with φ = 0 on the hull: φ = cos(πy/B) sinh(π(T − z)/B), so
+    /// K = (π/B) coth(πT/B): ω²B/(2g) = (π/2) coth(π/2) = 1.7126 for B/T = 2. Without the
+    /// lid the heave coefficients have a spike there; with it the curves are smooth
+    /// (second differences at the level of the smooth curvature) and the damping agrees
+    /// with the far-field energy flux.
+    #[test]
+    fn inv_lid_removes_the_irregular_frequency() {
+        let (b, t) = (2.0, 1.0);
+        let xi_irregular = 0.5 * PI / (0.5 * PI * t / (b / 2.0)).tanh();
+        assert!((xi_irregular - 1.7126).abs() < 1e-4, "{xi_irregular}");
+        let contour = SectionContour::rectangle(b, t, 24).unwrap();
+        let m = RHO * PI * (b / 2.0).powi(2) / 2.0;
+        let sweep = |irregular: IrregularFrequencies| -> (f64, f64) {
+            let sec = FrankSection::new(&contour, options(irregular)).unwrap();
+            let xs: Vec<f64> = (0..=40).map(|k| 1.6 + 0.005 * f64::from(k)).collect();
+            let coefficients: Vec<SectionCoefficients> = xs
+                .iter()
+                .map(|&xi| sec.coefficients((xi * G / (b / 2.0)).sqrt()).unwrap())
+                .collect();
+            let a: Vec<f64> = coefficients
+                .iter()
+                .map(|c| c.added_mass[(1, 1)] / m)
+                .collect();
+            let curvature = a
+                .windows(3)
+                .map(|w| (w[0] - 2.0 * w[1] + w[2]).abs())
+                .fold(0.0, f64::max);
+            let imbalance = coefficients
+                .iter()
+                .map(|c| {
+                    let ff = c.far_field_damping(RHO)[(1, 1)];
+                    (c.damping[(1, 1)] - ff).abs() / ff
+                })
+                .fold(0.0, f64::max);
+            (curvature, imbalance)
+        };
+        let (curv_plain, imb_plain) = sweep(IrregularFrequencies::Ignore);
+        let (curv_lid, imb_lid) = sweep(IrregularFrequencies::Lid);
+        eprintln!(
+            "ω²B/2g 1.6–1.8: max |Δ²a33| plain {curv_plain:.2e}, lid {curv_lid:.2e}; \
+             energy imbalance plain {:.1} %, lid {:.2} %",
+            100.0 * imb_plain,
+            100.0 * imb_lid
+        );
+        assert!(curv_plain > 1e-2, "the plain method shows the spike");
+        assert!(curv_lid < 1e-4, "the lid leaves a smooth curve");
+        // b33 is 1–2 % of its peak here, so the lid's O(εh) error shows more.
+        assert!(imb_lid < 0.1);
+    }
+
+    /// Moving the roll axis: the transfer composes (there and back is the identity),
+    /// transforms the far-field amplitudes consistently with the matrices, and for the
+    /// semicircle
+    /// (whose normals all pass through the waterline centre, so a₄₄ = a₂₄ = 0 there)
+    /// gives a₄₄ = d² a₂₂ and a₂₄ = d a₂₂ about a point d below the centre.
+    #[test]
+    fn inv_roll_axis_transfer() {
+        let c = solver(&ropax_midship(24)).coefficients(0.6).unwrap();
+        let z_cg = 6.1 - 10.9; // z down: the CG of the RoPax is 4.8 m above the waterline
+        let moved = c.with_roll_axis(z_cg);
+        let back = moved.with_roll_axis(0.0);
+        for (x, y) in c.added_mass.iter().zip(back.added_mass.iter()) {
+            assert!((x - y).abs() <= 1e-9 * c.added_mass.amax());
+        }
+        let ff = moved.far_field_damping(RHO);
+        let t = Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, z_cg, 0.0, 1.0);
+        let ff_moved = t * c.far_field_damping(RHO) * t.transpose();
+        for (x, y) in ff.iter().zip(ff_moved.iter()) {
+            assert!((x - y).abs() <= 1e-9 * ff.amax());
+        }
+        assert!(
+            moved.added_mass[(2, 2)] > c.added_mass[(2, 2)],
+            "a44 about a high CG grows"
+        );
+        let semi = solver(&SectionContour::semicircle(1.0, 32).unwrap())
+            .coefficients(2.0)
+            .unwrap();
+        assert!(semi.added_mass[(2, 2)].abs() < 1e-9 * semi.added_mass[(0, 0)]);
+        let d = 0.4;
+        let s = semi.with_roll_axis(d);
+        assert!(
+            (s.added_mass[(2, 2)] - d * d * semi.added_mass[(0, 0)]).abs()
+                < 1e-6 * semi.added_mass[(0, 0)]
+        );
+        assert!(
+            (s.added_mass[(0, 2)] - d * semi.added_mass[(0, 0)]).abs()
+                < 1e-6 * semi.added_mass[(0, 0)]
+        );
+        assert_eq!(s.added_mass_dof(Dof::Roll, Dof::Sway), s.added_mass[(2, 0)]);
+        assert_eq!(s.damping_dof(Dof::Pitch, Dof::Sway), 0.0);
+    }
+
+    /// Contour construction: the hull station is clipped at the draught with the
+    /// waterline point interpolated, refinement keeps the vertices, the reference shapes
+    /// have the right areas, and bad input is rejected with a message.
+    #[test]
+    fn contour_construction_and_validation() {
+        let semi = SectionContour::semicircle(2.0, 64).unwrap();
+        assert!((semi.area_m2() / (PI * 4.0 / 2.0) - 1.0).abs() < 1e-3);
+        assert_eq!(semi.points()[0], [0.0, 2.0]);
+        assert_eq!(semi.half_beam_m(), 2.0);
+        let rect = SectionContour::rectangle(4.0, 1.5, 20).unwrap();
+        assert!((rect.area_m2() - 6.0).abs() < 1e-12);
+        assert_eq!(rect.segments(), 20);
+        assert_eq!(rect.draught_m(), 1.5);
+        let coarse = SectionContour::from_points(&[[0.0, 2.0], [1.0, 2.0], [1.0, 0.0]]).unwrap();
+        let fine = coarse.refined(12);
+        assert!(fine.points().contains(&[1.0, 2.0]), "the chine is kept");
+        assert!(fine.segments() >= 12);
+        assert!((fine.area_m2() - coarse.area_m2()).abs() < 1e-12);
+        // Flat keel off the centreline; a crossing of the waterline is interpolated.
+        let flat = SectionContour::from_points(&[[0.5, 1.0], [1.0, 0.5], [1.5, -0.5]]).unwrap();
+        assert_eq!(flat.points()[0], [0.0, 1.0]);
+        assert_eq!(flat.points().last().copied(), Some([1.25, 0.0]));
+        assert!(SectionContour::from_points(&[[0.0, 1.0], [1.0, 0.5]]).is_err());
+        assert!(SectionContour::from_points(&[[0.0, 1.0], [-1.0, 0.0]]).is_err());
+        assert!(SectionContour::from_points(&[[0.0, f64::NAN], [1.0, 0.0]]).is_err());
+        assert!(SectionContour::semicircle(0.0, 10).is_err());
+        assert!(SectionContour::rectangle(1.0, 1.0, 1).is_err());
+        // The RoPax midship station at 6.1 m: y = 0 at the keel, z = 0 at the waterline.
+        let ropax = ropax_midship(30);
+        assert_eq!(ropax.points()[0][0], 0.0);
+        assert_eq!(ropax.points().last().map(|p| p[1]), Some(0.0));
+        assert!((ropax.draught_m() - 6.1).abs() < 1e-9);
+        assert!(ropax.half_beam_m() > 10.0 && ropax.half_beam_m() < 15.0);
+        let sec = solver(&ropax);
+        assert!(sec.coefficients(-1.0).is_err());
+        assert!(sec.coefficients(f64::NAN).is_err());
+        let err = FrankSection::new(
+            &ropax,
+            FrankOptions {
+                rho_kg_m3: 0.0,
+                ..FrankOptions::default()
+            },
+        )
+        .unwrap_err()
+        .to_string();
+        assert_eq!(err, "`rho_kg_m3` = 0: must be finite and > 0");
+    }
+
+    /// Speed: 40 stations × 100 frequencies of the RoPax (~30 segments per station) in
+    /// under 2 s in the test profile, single thread. Ignored by default because a
+    /// wall-clock bound fails on a loaded machine; run with `--ignored`.
+    #[test]
+    #[ignore = "wall-clock benchmark"]
+    fn timing_ropax_forty_stations_hundred_frequencies() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("configs/hulls/ropax_offsets.csv");
+        let offsets = crate::hull::offsets::read_offsets(&path).unwrap();
+        let hull = crate::hull::Hull::from_offsets(&offsets, 15.0, &path).unwrap();
+        let stations: Vec<SectionContour> = hull
+            .sections
+            .iter()
+            .filter_map(|s| SectionContour::from_hull_section(s, 6.1).ok())
+            .map(|c| c.refined(28))
+            .collect();
+        let start = std::time::Instant::now();
+        let mut solved = 0;
+        for k in 0..40 {
+            let contour = &stations[k * stations.len() / 40];
+            let sec = solver(contour);
+            for j in 0..100 {
+                let omega = 0.2 + 0.02 * f64::from(j);
+                let c = sec.coefficients(omega).unwrap();
+                assert!(c.added_mass[(1, 1)].is_finite());
+                solved += 1;
+            }
+        }
+        let elapsed = start.elapsed();
+        eprintln!(
+            "{solved} section-frequencies in {elapsed:?} ({:?} each)",
+            elapsed / solved
+        );
+        assert!(elapsed.as_secs_f64() < 2.0);
     }
 }
