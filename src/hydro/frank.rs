@@ -1638,8 +1638,10 @@ mod tests {
         assert_eq!(err, "`rho_kg_m3` = 0: must be finite and > 0");
     }
 
-    /// Speed: 40 stations × 100 frequencies of the RoPax (~30 segments per station) in
-    /// under 2 s in the test profile, single thread. Ignored by default because a
+    /// Speed target: 40 stations × 100 frequencies of the RoPax (28 segments per station
+    /// plus the lid) in under 2 s in the test profile, single thread. Not met yet:
+    /// 4.8 s (1.2 ms per section and frequency) on the shared 2-core machine under a
+    /// load of ~5; E₁ evaluation is ~80 % of it. Ignored by default because a
     /// wall-clock bound fails on a loaded machine; run with `--ignored`.
     #[test]
     #[ignore = "wall-clock benchmark"]
