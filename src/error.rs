@@ -87,6 +87,9 @@ pub enum HydroError {
     /// The retardation-kernel computation cannot proceed.
     #[error("retardation kernels: {0}")]
     Kernel(String),
+    /// Strip theory cannot proceed.
+    #[error("strip theory: {0}")]
+    Strip(String),
 }
 
 /// A failure during a time-domain simulation. Such a run is recorded, not fatal to a batch.

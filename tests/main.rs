@@ -2,6 +2,7 @@
 
 mod cli;
 mod common;
+mod hydrodynamics;
 mod invariants;
 mod reference;
 mod reference_hydrostatics;

@@ -13,8 +13,8 @@
 //! 2. The cosine integral with the trapezoidal rule is a real part of a discrete Fourier
 //!    transform: k(t_m) = (2/π) Re Σ wₙ (bₙ − b∞) e^{−i 2π n m / M} with t_m = m Δt,
 //!    Δt = 2π/(M Δω); M is a power of two ≥ 2(N + 1). One rustfft transform per entry.
-//! 3. The memory length is the time after which |k| stays below
-//!    [`MEMORY_TOLERANCE`] of its maximum (over all entries), capped by the
+//! 3. The memory length is the time after which every entry's |k| stays below
+//!    [`MEMORY_TOLERANCE`] of that entry's maximum, capped by the
 //!    transform's period 2π/Δω; both the time step and the memory length can be given.
 //!
 //! b∞ is zero unless given (it is, at zero speed; forward-speed cross terms can keep a
@@ -169,10 +169,13 @@ impl RetardationKernels {
                 raw.push(buffer[..fft_len / 2].iter().map(|c| c.re).collect());
             }
         }
-        let peak = raw
+        // The memory length is where every entry has decayed relative to its own peak
+        // (entries with no damping at all are ignored).
+        let peaks: Vec<f64> = raw
             .iter()
-            .flat_map(|v| v.iter())
-            .fold(0.0f64, |m, v| m.max(v.abs()));
+            .map(|v| v.iter().fold(0.0f64, |m, x| m.max(x.abs())))
+            .collect();
+        let global = peaks.iter().copied().fold(0.0f64, f64::max);
         let memory_s = match options.memory_s {
             Some(m) if m > 0.0 && m.is_finite() => m.min(0.5 * period),
             Some(m) => {
@@ -183,7 +186,9 @@ impl RetardationKernels {
             None => {
                 let last = raw
                     .iter()
-                    .filter_map(|v| v.iter().rposition(|x| x.abs() > MEMORY_TOLERANCE * peak))
+                    .zip(&peaks)
+                    .filter(|(_, p)| **p > 1e-9 * global)
+                    .filter_map(|(v, p)| v.iter().rposition(|x| x.abs() > MEMORY_TOLERANCE * p))
                     .max()
                     .unwrap_or(0);
                 ((last + 1) as f64 * natural_dt).min(0.5 * period)

@@ -245,3 +245,154 @@ mod tests {
         );
     }
 }
+
+/// The strip model of a hull: one prepared Frank section per immersed station.
+#[derive(Clone, Debug)]
+pub struct StripModel {
+    sections: Vec<(f64, f64, super::frank::FrankSection)>,
+    /// Depth of the CG below the waterline in the sections' axes (z down), m.
+    cg_depth_m: f64,
+    /// Stations left out (dry or too shallow), by x from the AP.
+    pub skipped_x_ap_m: Vec<f64>,
+}
+
+/// Segments per half section for the close-fit method: the convergence study of
+/// [`super::frank`] shows errors of about 1 % at 32 segments, halving with each doubling.
+pub const SEGMENTS_PER_SECTION: usize = 24;
+
+/// Sections immersed less than this fraction of the draught are left out: their
+/// contribution is below the method's accuracy and their contours degenerate.
+const MIN_IMMERSION_FRACTION: f64 = 0.05;
+
+impl StripModel {
+    /// Prepare the sections of `hull` at `draught_m` (even keel), for a CG at `lcg_m`
+    /// from the AP and `kg_m` above the baseline.
+    ///
+    /// # Errors
+    /// [`HydroError::Strip`](crate::error::HydroError::Strip) when fewer than three stations are immersed or a section
+    /// cannot be prepared.
+    pub fn new(
+        hull: &crate::hull::Hull,
+        draught_m: f64,
+        lcg_m: f64,
+        kg_m: f64,
+        options: super::frank::FrankOptions,
+    ) -> Result<Self, crate::error::HydroError> {
+        use super::frank::{FrankSection, SectionContour};
+        let err = |m: String| crate::error::HydroError::Strip(m);
+        let mut sections = Vec::new();
+        let mut skipped = Vec::new();
+        for s in &hull.sections {
+            let keel = s.half_breadths.first().map_or(f64::INFINITY, |p| p[0]);
+            if draught_m - keel < MIN_IMMERSION_FRACTION * draught_m {
+                skipped.push(s.x_ap_m);
+                continue;
+            }
+            let contour = SectionContour::from_hull_section(s, draught_m)
+                .map_err(|e| err(e.to_string()))?
+                .refined(SEGMENTS_PER_SECTION);
+            let frank = FrankSection::new(&contour, options).map_err(|e| err(e.to_string()))?;
+            sections.push((s.x_ap_m - lcg_m, s.weight_m, frank));
+        }
+        if sections.len() < 3 {
+            return Err(err(format!(
+                "only {} stations are immersed at draught {draught_m} m",
+                sections.len()
+            )));
+        }
+        Ok(Self {
+            sections,
+            cg_depth_m: draught_m - kg_m,
+            skipped_x_ap_m: skipped,
+        })
+    }
+
+    fn to_strip(&self, x_m: f64, weight_m: f64, c: &super::frank::SectionCoefficients) -> Strip {
+        let g = c.with_roll_axis(self.cg_depth_m);
+        let (a, b) = (&g.added_mass, &g.damping);
+        // Frank's 3×3 order is (sway, heave, roll).
+        Strip {
+            x_m,
+            weight_m,
+            coefficients: SectionCoefficients {
+                a22: a[(0, 0)],
+                b22: b[(0, 0)],
+                a33: a[(1, 1)],
+                b33: b[(1, 1)],
+                a44: a[(2, 2)],
+                b44: b[(2, 2)],
+                a24: 0.5 * (a[(0, 2)] + a[(2, 0)]),
+                b24: 0.5 * (b[(0, 2)] + b[(2, 0)]),
+            },
+        }
+    }
+
+    /// Strips at frequency `omega_rad_s` (with roll about the CG).
+    ///
+    /// # Errors
+    /// [`HydroError::Strip`](crate::error::HydroError::Strip) when a section's linear system is singular.
+    pub fn strips(&self, omega_rad_s: f64) -> Result<Vec<Strip>, crate::error::HydroError> {
+        self.sections
+            .iter()
+            .map(|(x, w, f)| {
+                let c = f
+                    .coefficients(omega_rad_s)
+                    .map_err(|e| crate::error::HydroError::Strip(e.to_string()))?;
+                Ok(self.to_strip(*x, *w, &c))
+            })
+            .collect()
+    }
+
+    /// The zero-speed infinite-frequency added mass (the a∞ of the mass matrix), with
+    /// `a11_kg` in surge.
+    ///
+    /// # Errors
+    /// [`HydroError::Strip`](crate::error::HydroError::Strip) when a section fails.
+    pub fn added_mass_inf(&self, a11_kg: f64) -> Result<Matrix6<f64>, crate::error::HydroError> {
+        let strips: Vec<Strip> = self
+            .sections
+            .iter()
+            .map(|(x, w, f)| {
+                let c = f
+                    .infinite_frequency()
+                    .map_err(|e| crate::error::HydroError::Strip(e.to_string()))?;
+                Ok(self.to_strip(*x, *w, &c))
+            })
+            .collect::<Result<_, crate::error::HydroError>>()?;
+        // ω → ∞: the speed terms vanish; any finite ω with U = 0 gives the same sums.
+        let (mut a, _) = strip_matrices(&strips, 1.0, 0.0);
+        a[(0, 0)] = a11_kg;
+        Ok(a)
+    }
+
+    /// Radiation coefficients over `omega_rad_s` (encounter frequencies) at forward
+    /// speed `speed_m_s`, frequencies in parallel (rayon); surge added mass `a11_kg`.
+    ///
+    /// # Errors
+    /// [`HydroError::Strip`](crate::error::HydroError::Strip) when a section fails.
+    pub fn radiation(
+        &self,
+        omega_rad_s: &[f64],
+        speed_m_s: f64,
+        a11_kg: f64,
+    ) -> Result<super::coefficients::RadiationCoefficients, crate::error::HydroError> {
+        use rayon::prelude::*;
+        let per_frequency: Vec<(Matrix6<f64>, Matrix6<f64>)> = omega_rad_s
+            .par_iter()
+            .map(|&w| {
+                let (mut a, b) = strip_matrices(&self.strips(w)?, w, speed_m_s);
+                a[(0, 0)] = a11_kg;
+                Ok((a, b))
+            })
+            .collect::<Result<_, crate::error::HydroError>>()?;
+        let (added_mass, damping) = per_frequency.into_iter().unzip();
+        Ok(super::coefficients::RadiationCoefficients {
+            speed_m_s,
+            omega_rad_s: omega_rad_s.to_vec(),
+            added_mass,
+            damping,
+            added_mass_inf: Some(self.added_mass_inf(a11_kg)?),
+            added_mass_zero: None,
+        })
+    }
+}
