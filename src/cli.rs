@@ -37,6 +37,25 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Compute the frequency-domain hydrodynamics and the retardation kernels of a ship.
+    ///
+    /// Built-in strip theory (Frank close-fit sections, Salvesen–Tuck–Faltinsen) on
+    /// 0.05–5 rad/s, kernels k_ij(t) by FFT. Writes DIR/coefficients.parquet,
+    /// DIR/added_mass_inf.parquet, DIR/kernels.parquet and DIR/hydrodynamics.svg.
+    ///
+    /// Example:
+    ///   rollrisk kernels configs/ropax.toml --out results/ropax_kernels
+    #[command(verbatim_doc_comment)]
+    Kernels {
+        /// The ship file (TOML).
+        ship: PathBuf,
+        /// Output folder, created if needed.
+        #[arg(long, short, value_name = "DIR")]
+        out: PathBuf,
+        /// Forward speed, knots (default 0).
+        #[arg(long, value_name = "KN", default_value_t = 0.0)]
+        speed_kn: f64,
+    },
     /// Print the hydrostatics and the GZ curve of a ship.
     ///
     /// Floats the ship at its equilibrium for the configured displacement and centre of

@@ -5,7 +5,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use rollrisk::cli::{Cli, Command};
-use rollrisk::commands::{CommandError, hydrostatics, simulate};
+use rollrisk::commands::{CommandError, hydrostatics, kernels, simulate};
 
 /// Exit codes: 0 success, 1 runtime failure, 2 usage or config error.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -75,6 +75,31 @@ fn run(cli: Cli) -> Exit {
                 return print_out(&text);
             }
             Exit::Success
+        }
+        Command::Kernels {
+            ship,
+            out,
+            speed_kn,
+        } => {
+            if !(speed_kn.is_finite() && (0.0..=40.0).contains(&speed_kn)) {
+                eprintln!("rollrisk: error: --speed-kn = {speed_kn}: must be in [0, 40] knots");
+                return Exit::Config;
+            }
+            let started = std::time::Instant::now();
+            let result = kernels::compute(&ship, rollrisk::units::knots_to_m_s(speed_kn))
+                .and_then(|(_, h)| kernels::write_outputs(&ship, &h, &out).map(|()| h));
+            match result {
+                Ok(h) => print_out(&format!(
+                    "kernels: {} frequencies, {} kernel samples of {:.3} s ({:.0} s memory) in {:.2} s; wrote {}\n",
+                    h.data.radiation.omega_rad_s.len(),
+                    h.kernels.samples,
+                    h.kernels.dt_s,
+                    h.kernels.memory_s(),
+                    started.elapsed().as_secs_f64(),
+                    out.display()
+                )),
+                Err(e) => report(&e),
+            }
         }
         Command::Hydrostatics {
             ship,

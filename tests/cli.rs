@@ -688,3 +688,43 @@ fn hydrostatics_at_a_given_draught() {
         "{err}"
     );
 }
+
+/// `kernels` writes the coefficient, a∞ and kernel tables (i, j numbered 1–6) and the
+/// figure; the heave a∞ in the table is the strip theory's, about twice the ship's mass
+/// for this beamy, shallow hull.
+#[test]
+fn kernels_writes_tables_and_figure() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("k");
+    let ship = Path::new(CONFIGS).join("ropax.toml");
+    let status = rollrisk()
+        .args(["kernels", &display(&ship), "--out", &display(&out)])
+        .output()
+        .unwrap();
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    for f in [
+        "coefficients.parquet",
+        "added_mass_inf.parquet",
+        "kernels.parquet",
+        "hydrodynamics.svg",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let table = rollrisk::io::parquet::read_parquet(&out.join("added_mass_inf.parquet")).unwrap();
+    let names: Vec<&str> = table.columns().iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["i", "j", "value"]);
+    let values = rollrisk::io::parquet::read_parquet_f64_column(
+        &out.join("added_mass_inf.parquet"),
+        "value",
+    )
+    .unwrap();
+    let a33 = values[2 * 6 + 2];
+    assert!(a33 > 1.0e7 && a33 < 1.0e8, "a33∞ = {a33}");
+    let k = rollrisk::io::parquet::read_parquet_f64_column(&out.join("kernels.parquet"), "t_s")
+        .unwrap();
+    assert!(k.len() > 36 * 100);
+}

@@ -1,6 +1,7 @@
 //! The work behind each subcommand, callable from tests without a process.
 
 pub mod hydrostatics;
+pub mod kernels;
 pub mod simulate;
 
 use crate::error::ConfigError;

@@ -1,0 +1,275 @@
+//! `rollrisk kernels SHIP.toml --out DIR`: frequency-domain hydrodynamics and the
+//! retardation kernels, as Parquet tables and an SVG figure.
+//!
+//! Tables (i, j, dof numbered 1–6, surge … yaw; SI units):
+//! - `coefficients.parquet`: omega_rad_s, i, j, added_mass, damping;
+//! - `added_mass_inf.parquet`: i, j, value;
+//! - `kernels.parquet`: t_s, i, j, k;
+//! - `excitation.parquet` (when the source has excitation): omega_rad_s, heading_deg,
+//!   dof, fk_re, fk_im, diff_re, diff_im;
+//! - `hydrodynamics.svg`: a33, b33, a44, b44, a55, b55 over ω and k33, k44, k55 over t.
+
+use std::path::Path;
+use std::sync::Arc;
+
+use nalgebra::Matrix6;
+
+use super::CommandError;
+use crate::config::ship::ShipConfig;
+use crate::hydro::coefficients::{HydroData, RadiationCoefficients};
+use crate::hydro::frank::FrankOptions;
+use crate::hydro::retardation::{KernelOptions, RetardationKernels};
+use crate::hydro::strip::StripModel;
+use crate::io::Table;
+use crate::io::parquet::write_parquet;
+use crate::io::svg::{Panel, Series, write_panels};
+use crate::ship::Ship;
+
+/// The engine's default frequency band for built-in strip theory: 0.05 to 5 rad/s by
+/// 0.05 rad/s. Wide enough that the damping has decayed before the documented kernel
+/// tail takes over (sway and yaw damping of a 158 m RoPax are still a quarter of their
+/// peak at 2.5 rad/s).
+#[must_use]
+pub fn default_strip_frequencies() -> Vec<f64> {
+    (1..=100).map(|i| 0.05 * f64::from(i)).collect()
+}
+
+/// Hydrodynamic data and kernels of a ship at one speed.
+#[derive(Clone, Debug)]
+pub struct Hydrodynamics {
+    /// The frequency-domain data.
+    pub data: HydroData,
+    /// The retardation kernels (shared read-only).
+    pub kernels: Arc<RetardationKernels>,
+}
+
+/// Compute the ship's hydrodynamics (built-in strip theory) and kernels at `speed_m_s`.
+///
+/// # Errors
+/// [`CommandError::Config`] for a bad ship file, [`CommandError::Runtime`] when strip
+/// theory or the kernels fail.
+pub fn compute(ship_path: &Path, speed_m_s: f64) -> Result<(Ship, Hydrodynamics), CommandError> {
+    let cfg = ShipConfig::from_file(ship_path)?;
+    let ship = Ship::from_config(&cfg)?;
+    let runtime = |e: crate::error::HydroError| {
+        CommandError::Runtime(format!("{}: {e}", ship_path.display()))
+    };
+    let options = FrankOptions {
+        rho_kg_m3: cfg.rho_kg_m3,
+        g_m_s2: cfg.g_m_s2,
+        ..FrankOptions::default()
+    };
+    let model = StripModel::new(&ship.hull, ship.draught_m, ship.lcg_m, ship.kg_m, options)
+        .map_err(runtime)?;
+    let radiation: RadiationCoefficients = model
+        .radiation(
+            &default_strip_frequencies(),
+            speed_m_s,
+            ship.mass_matrix.added[(0, 0)],
+        )
+        .map_err(runtime)?;
+    // b∞: zero at zero speed; at speed the STF cross terms keep U·a∞-type limits.
+    let damping_inf = damping_limit(&radiation);
+    let kernels = RetardationKernels::compute(&radiation, damping_inf, KernelOptions::default())
+        .map_err(runtime)?;
+    let data = HydroData {
+        source: "strip".to_string(),
+        radiation,
+        excitation: None,
+        hydrostatic_stiffness: None,
+    };
+    Ok((ship, Hydrodynamics { data, kernels }))
+}
+
+/// The high-frequency limit of the damping: zero for the diagonal (radiated waves vanish)
+/// and, for the off-diagonal forward-speed terms, their value at the highest frequency.
+fn damping_limit(c: &RadiationCoefficients) -> Matrix6<f64> {
+    let mut b = c.damping.last().copied().unwrap_or_else(Matrix6::zeros);
+    if c.speed_m_s == 0.0 {
+        return Matrix6::zeros();
+    }
+    for i in 0..6 {
+        b[(i, i)] = 0.0;
+    }
+    b
+}
+
+fn pairs() -> impl Iterator<Item = (usize, usize)> {
+    (0..6).flat_map(|i| (0..6).map(move |j| (i, j)))
+}
+
+fn number(k: usize) -> i64 {
+    k as i64 + 1
+}
+
+/// Write every table and the figure into `out_dir`.
+///
+/// # Errors
+/// [`CommandError::Runtime`] on file-system or encoding failures.
+pub fn write_outputs(
+    ship_path: &Path,
+    h: &Hydrodynamics,
+    out_dir: &Path,
+) -> Result<(), CommandError> {
+    std::fs::create_dir_all(out_dir).map_err(|e| {
+        CommandError::Runtime(format!("{}: cannot create folder: {e}", out_dir.display()))
+    })?;
+    let enc = |e: crate::error::OutputError| CommandError::Runtime(e.to_string());
+    let metadata = vec![
+        (
+            "rollrisk_version".to_string(),
+            env!("CARGO_PKG_VERSION").to_string(),
+        ),
+        ("source".to_string(), h.data.source.clone()),
+        (
+            "speed_m_s".to_string(),
+            h.data.radiation.speed_m_s.to_string(),
+        ),
+        (
+            "ship_config".to_string(),
+            std::fs::read_to_string(ship_path).unwrap_or_default(),
+        ),
+    ];
+    let r = &h.data.radiation;
+    let (mut w, mut ci, mut cj, mut am, mut dm) = (vec![], vec![], vec![], vec![], vec![]);
+    for (n, omega) in r.omega_rad_s.iter().enumerate() {
+        for (i, j) in pairs() {
+            w.push(*omega);
+            ci.push(number(i));
+            cj.push(number(j));
+            am.push(r.added_mass[n][(i, j)]);
+            dm.push(r.damping[n][(i, j)]);
+        }
+    }
+    let coefficients = Table::new()
+        .with_column("omega_rad_s", w)
+        .with_column("i", ci)
+        .with_column("j", cj)
+        .with_column("added_mass", am)
+        .with_column("damping", dm);
+    write_parquet(
+        &out_dir.join("coefficients.parquet"),
+        &coefficients,
+        &metadata,
+    )
+    .map_err(enc)?;
+    let a_inf = h.kernels.added_mass_inf;
+    let inf = Table::new()
+        .with_column("i", pairs().map(|(i, _)| number(i)).collect::<Vec<i64>>())
+        .with_column("j", pairs().map(|(_, j)| number(j)).collect::<Vec<i64>>())
+        .with_column(
+            "value",
+            pairs().map(|(i, j)| a_inf[(i, j)]).collect::<Vec<f64>>(),
+        );
+    write_parquet(&out_dir.join("added_mass_inf.parquet"), &inf, &metadata).map_err(enc)?;
+    let k = &h.kernels;
+    let (mut t, mut ki, mut kj, mut kv) = (vec![], vec![], vec![], vec![]);
+    for (i, j) in pairs() {
+        for (m, v) in k.entry(i, j).iter().enumerate() {
+            t.push(m as f64 * k.dt_s);
+            ki.push(number(i));
+            kj.push(number(j));
+            kv.push(*v);
+        }
+    }
+    let kernels = Table::new()
+        .with_column("t_s", t)
+        .with_column("i", ki)
+        .with_column("j", kj)
+        .with_column("k", kv);
+    write_parquet(&out_dir.join("kernels.parquet"), &kernels, &metadata).map_err(enc)?;
+    if let Some(x) = &h.data.excitation {
+        let (mut w, mut hd, mut dof) = (vec![], vec![], vec![]);
+        let (mut fr, mut fi, mut dr, mut di) = (vec![], vec![], vec![], vec![]);
+        for (n, omega) in x.omega_rad_s.iter().enumerate() {
+            for (m, heading) in x.heading_rad.iter().enumerate() {
+                for d in 0..6 {
+                    w.push(*omega);
+                    hd.push(heading.to_degrees());
+                    dof.push(number(d));
+                    let fk = x
+                        .froude_krylov
+                        .as_ref()
+                        .map_or(Default::default(), |f| f[n][m][d]);
+                    fr.push(fk.re);
+                    fi.push(fk.im);
+                    dr.push(x.diffraction[n][m][d].re);
+                    di.push(x.diffraction[n][m][d].im);
+                }
+            }
+        }
+        let table = Table::new()
+            .with_column("omega_rad_s", w)
+            .with_column("heading_deg", hd)
+            .with_column("dof", dof)
+            .with_column("fk_re", fr)
+            .with_column("fk_im", fi)
+            .with_column("diff_re", dr)
+            .with_column("diff_im", di);
+        write_parquet(&out_dir.join("excitation.parquet"), &table, &metadata).map_err(enc)?;
+    }
+    write_panels(&out_dir.join("hydrodynamics.svg"), &figure(h), 3).map_err(enc)
+}
+
+/// The figure a naval architect checks by eye: a(ω) and b(ω) in heave, roll and pitch,
+/// and the matching kernels.
+fn figure(h: &Hydrodynamics) -> Vec<Panel> {
+    let r = &h.data.radiation;
+    let k = &h.kernels;
+    let names = [
+        (2, "heave", "3", "kg", "kg/s"),
+        (3, "roll", "4", "kg·m²", "kg·m²/s"),
+        (4, "pitch", "5", "kg·m²", "kg·m²/s"),
+    ];
+    let over_omega = |i: usize, which: &str| -> Vec<(f64, f64)> {
+        r.omega_rad_s
+            .iter()
+            .enumerate()
+            .map(|(n, w)| {
+                (
+                    *w,
+                    if which == "a" {
+                        r.added_mass[n][(i, i)]
+                    } else {
+                        r.damping[n][(i, i)]
+                    },
+                )
+            })
+            .collect()
+    };
+    let mut panels = Vec::new();
+    for (which, label) in [("a", "added mass"), ("b", "damping")] {
+        for (i, name, num, unit_a, unit_b) in names {
+            panels.push(Panel {
+                title: format!("{which}{num}{num} {name} {label}"),
+                x_label: "omega (rad/s)".into(),
+                y_label: if which == "a" {
+                    unit_a.into()
+                } else {
+                    unit_b.into()
+                },
+                series: vec![Series {
+                    label: h.data.source.clone(),
+                    points: over_omega(i, which),
+                }],
+            });
+        }
+    }
+    for (i, name, num, _, _) in names {
+        panels.push(Panel {
+            title: format!("k{num}{num} {name} kernel"),
+            x_label: "t (s)".into(),
+            y_label: "k".into(),
+            series: vec![Series {
+                label: "k(t)".into(),
+                points: k
+                    .entry(i, i)
+                    .iter()
+                    .enumerate()
+                    .map(|(m, v)| (m as f64 * k.dt_s, *v))
+                    .collect(),
+            }],
+        });
+    }
+    panels
+}
