@@ -6,3 +6,4 @@ mod hydrodynamics;
 mod invariants;
 mod reference;
 mod reference_hydrostatics;
+mod reference_s175;

@@ -10,6 +10,7 @@
 pub mod equilibrium;
 pub mod gz;
 pub mod hydrostatics;
+pub mod mgf;
 pub mod offsets;
 pub mod report;
 pub mod section;
