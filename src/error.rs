@@ -116,3 +116,100 @@ pub enum OutputError {
         message: String,
     },
 }
+
+/// Imported frequency-domain hydrodynamic data (WAMIT-format, ShipX Veres) that cannot be
+/// used. Every variant that points into a file carries the file and the 1-based line.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum HydroDataError {
+    /// A file could not be read.
+    #[error("{}: cannot read file: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating-system error.
+        source: std::io::Error,
+    },
+    /// A line with the wrong number of fields.
+    #[error("{}: line {line}: {found} fields, expected {allowed}", path.display())]
+    ColumnCount {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line number.
+        line: usize,
+        /// Number of whitespace-separated fields found.
+        found: usize,
+        /// What the format allows, in words, e.g. `4 (PER I J Abar) or 5 (PER I J Abar Bbar)`.
+        allowed: String,
+    },
+    /// A field that is not a number, not finite, or outside its allowed range.
+    #[error("{}: line {line}, field `{field}` = {value}: must be {allowed}", path.display())]
+    BadValue {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line number.
+        line: usize,
+        /// The field name as the format documents it, e.g. `PER`.
+        field: String,
+        /// The offending text.
+        value: String,
+        /// What is allowed.
+        allowed: String,
+    },
+    /// The file ends before the format is complete.
+    #[error("{}: line {line}: file ends, expected {expected}", path.display())]
+    UnexpectedEnd {
+        /// The file.
+        path: PathBuf,
+        /// 1-based number of the line that is missing (one past the last line).
+        line: usize,
+        /// What should come next.
+        expected: String,
+    },
+    /// Data that are complete line by line but do not fit together: a DOF pair missing
+    /// from one period, a duplicated entry, an amplitude/phase that contradicts its real
+    /// and imaginary parts.
+    #[error("{}: line {line}: {message}", path.display())]
+    Inconsistent {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line number of the offending row or block.
+        line: usize,
+        /// What is wrong and what was expected.
+        message: String,
+    },
+    /// The zero- and infinite-frequency limits contradict the physics of a floating body,
+    /// which is what swapped PER = 0 / PER = −1 labels look like.
+    #[error(
+        "{}: line {line}: heave added mass a33 = {a33_zero_frequency_kg:.6e} kg at the \
+         zero-frequency limit ({zero_label}) is below a33 = {a33_infinite_frequency_kg:.6e} kg \
+         at the infinite-frequency limit ({infinite_label}); a floating body has \
+         a33(0) > a33(∞), so the limit labels look swapped (WAMIT: PER = 0 is zero period = \
+         infinite frequency, PER = -1 is infinite period = zero frequency)",
+        path.display()
+    )]
+    SwappedLimits {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line of the zero-frequency heave entry.
+        line: usize,
+        /// a33 read as the zero-frequency value, kg.
+        a33_zero_frequency_kg: f64,
+        /// a33 read as the infinite-frequency value, kg.
+        a33_infinite_frequency_kg: f64,
+        /// How the zero-frequency rows were labelled, e.g. `PER = -1`.
+        zero_label: String,
+        /// How the infinite-frequency rows were labelled, e.g. `PER = 0`.
+        infinite_label: String,
+    },
+    /// An import option out of range (not tied to a file line).
+    #[error("import option `{key}` = {value}: must be {allowed}")]
+    InvalidOption {
+        /// The option name.
+        key: String,
+        /// The offending value.
+        value: String,
+        /// The allowed range.
+        allowed: String,
+    },
+}

@@ -38,7 +38,7 @@ pub mod forces;
 pub mod frames;
 /// Hull geometry, hydrostatics and mass properties.
 pub mod hull;
-/// Hydrodynamic coefficients (for now, the added-mass estimate).
+/// Frequency-domain hydrodynamics: the common data type, the added-mass estimate, WAMIT and Veres import.
 pub mod hydro;
 /// Small numerical helpers (interpolation, polynomials).
 pub mod interp;
