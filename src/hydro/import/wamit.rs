@@ -1057,6 +1057,12 @@ impl GdfMesh {
         -self.sum_triangles(|area, _| area.z)
     }
 
+    /// Wetted area of the mesh, m² (mirrored halves included).
+    #[must_use]
+    pub fn wetted_area_m2(&self) -> f64 {
+        self.sum_triangles(|area, _| area.norm())
+    }
+
     /// Displaced volume of the same mesh, m³: V = ∫_hull z n_z dS (divergence theorem;
     /// the waterplane z = 0 adds nothing).
     #[must_use]
@@ -1710,6 +1716,8 @@ mod tests {
             let m = read_gdf(&p).unwrap();
             assert_relative_eq!(m.waterplane_area_m2(), 2.0, max_relative = 1e-12);
             assert_relative_eq!(m.displaced_volume_m3(), 1.0, max_relative = 1e-12);
+            // Bottom 2 · 1, sides 2 · (2 · 0.5), ends 2 · (1 · 0.5).
+            assert_relative_eq!(m.wetted_area_m2(), 5.0, max_relative = 1e-12);
             let o = WamitOptions::default().with_gdf(&p).unwrap();
             assert_relative_eq!(o.ulen_m, 2.0);
         }
