@@ -3,4 +3,5 @@
 mod common;
 mod invariants;
 mod reference;
+mod reference_data;
 mod reference_hydrostatics;
