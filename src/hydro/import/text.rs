@@ -207,7 +207,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn numbers_fortran_exponent_and_non_finite() {
+    fn inv_numbers_accept_fortran_exponents_and_refuse_non_finite() {
         let p = Path::new("x.1");
         assert!((parse_number(p, 1, "A", "1.5D+02").unwrap() - 150.0).abs() < 1e-12);
         assert!((parse_number(p, 1, "A", "-0.25E-01").unwrap() + 0.025).abs() < 1e-15);
@@ -226,7 +226,7 @@ mod tests {
     }
 
     #[test]
-    fn cursor_reports_end_and_column_count() {
+    fn inv_cursor_reports_the_end_and_the_column_count() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("a.re7");
         std::fs::write(&path, "title\r\n\r\n 1 2 3\r\n 4 5\r\n").unwrap();
