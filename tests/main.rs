@@ -5,5 +5,6 @@ mod common;
 mod hydrodynamics;
 mod invariants;
 mod reference;
+mod reference_data;
 mod reference_hydrostatics;
 mod reference_s175;

@@ -46,3 +46,133 @@ fn val_reference_data_s175_mgf_hydrostatics() {
     assert!((h.lcb_m - 84.953).abs() < 0.01 * 84.953);
     assert!((h.kb_m - 5.207).abs() < 0.01 * 5.207);
 }
+
+use rollrisk::hydro::frank::FrankOptions;
+use rollrisk::hydro::import::veres::read_veres;
+use rollrisk::hydro::strip::{StripModel, strip_matrices};
+
+/// One coefficient compared over the band where Veres's damping of the same mode is at
+/// least half its peak ("around the peak"): the largest difference relative to the
+/// largest Veres value in the band.
+fn band_error(veres: &[f64], ours: &[f64], band: &[usize]) -> f64 {
+    let scale = band.iter().map(|&n| veres[n].abs()).fold(0.0, f64::max);
+    band.iter()
+        .map(|&n| (ours[n] - veres[n]).abs() / scale)
+        .fold(0.0, f64::max)
+}
+
+/// Strip theory (Frank sections, STF) of the S175 against ShipX Veres's strip theory
+/// (input.re7) at zero speed: a33, b33, a55, b55, a22, b22, a44 within 10 % around their
+/// peaks; and at Fn ≈ 0.2 the forward-speed couplings a35, a53, b35, b53 with Veres's
+/// sign and within 20 %.
+#[test]
+fn val_reference_data_s175_strip_theory_against_veres() {
+    let Some(dir) = reference_data("s175-veres") else {
+        return;
+    };
+    let veres = read_veres(&dir.join("input.re7"), None).unwrap();
+    let mgf = read_mgf(&dir.join("shipx_geometry.mgf")).unwrap();
+    let hull = Hull::from_offsets(&mgf.offsets, 11.0, &dir).unwrap();
+    let lcg_ap = 0.5 * veres.lpp_m - veres.lcg_aft_of_midship_m;
+    let options = FrankOptions {
+        rho_kg_m3: veres.rho_kg_m3,
+        g_m_s2: veres.g_m_s2,
+        ..FrankOptions::default()
+    };
+    let model = StripModel::new(
+        &hull,
+        veres.draught_m,
+        lcg_ap,
+        veres.vcg_above_baseline_m,
+        options,
+    )
+    .unwrap();
+    let g = veres.g_m_s2;
+    let fn_of = |u: f64| u / (g * veres.lpp_m).sqrt();
+    let mut report = String::new();
+    for (label, want_speed_fn) in [("zero speed", 0.0), ("Fn 0.2", 0.2)] {
+        let h = veres
+            .hydro
+            .iter()
+            .min_by(|a, b| {
+                (fn_of(a.radiation.speed_m_s) - want_speed_fn)
+                    .abs()
+                    .total_cmp(&(fn_of(b.radiation.speed_m_s) - want_speed_fn).abs())
+            })
+            .unwrap();
+        let r = &h.radiation;
+        let u = r.speed_m_s;
+        let ours: Vec<_> = r
+            .omega_rad_s
+            .iter()
+            .map(|&w| strip_matrices(&model.strips(w).unwrap(), w, u))
+            .collect();
+        let series = |m: &[nalgebra::Matrix6<f64>], i: usize, j: usize| {
+            m.iter().map(|x| x[(i, j)]).collect::<Vec<f64>>()
+        };
+        let ours_a: Vec<_> = ours.iter().map(|x| x.0).collect();
+        let ours_b: Vec<_> = ours.iter().map(|x| x.1).collect();
+        let band_of = |i: usize| {
+            let b = series(&r.damping, i, i);
+            let peak = b.iter().copied().fold(0.0, f64::max);
+            (0..b.len())
+                .filter(|&n| b[n] >= 0.5 * peak)
+                .collect::<Vec<usize>>()
+        };
+        if u == 0.0 {
+            for (name, i, j, band_dof, tol) in [
+                ("a33", 2, 2, 2, 0.10),
+                ("b33", 2, 2, 2, 0.10),
+                ("a55", 4, 4, 4, 0.10),
+                ("b55", 4, 4, 4, 0.10),
+                ("a22", 1, 1, 1, 0.10),
+                ("b22", 1, 1, 1, 0.10),
+                ("a44", 3, 3, 3, 0.10),
+            ] {
+                let band = band_of(band_dof);
+                let is_a = name.starts_with('a');
+                let (v, o) = if is_a {
+                    (series(&r.added_mass, i, j), series(&ours_a, i, j))
+                } else {
+                    (series(&r.damping, i, j), series(&ours_b, i, j))
+                };
+                let e = band_error(&v, &o, &band);
+                report += &format!(
+                    "{label} {name}: {:.1} % (band {:.2}–{:.2} rad/s)\n",
+                    100.0 * e,
+                    r.omega_rad_s[band[0]],
+                    r.omega_rad_s[band[band.len() - 1]]
+                );
+                assert!(e < tol, "{name} differs by {:.1} % from Veres", 100.0 * e);
+            }
+        } else {
+            report += &format!("{label}: U = {u:.2} m/s, Fn = {:.3}\n", fn_of(u));
+            let band = band_of(2);
+            for (name, i, j, is_a) in [
+                ("a35", 2, 4, true),
+                ("a53", 4, 2, true),
+                ("b35", 2, 4, false),
+                ("b53", 4, 2, false),
+            ] {
+                let (v, o) = if is_a {
+                    (series(&r.added_mass, i, j), series(&ours_a, i, j))
+                } else {
+                    (series(&r.damping, i, j), series(&ours_b, i, j))
+                };
+                let e = band_error(&v, &o, &band);
+                let same_sign = band.iter().all(|&n| {
+                    v[n].signum() == o[n].signum()
+                        || v[n].abs() < 0.05 * v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+                });
+                report += &format!(
+                    "{label} {name}: {:.1} %, sign {}\n",
+                    100.0 * e,
+                    if same_sign { "agrees" } else { "DIFFERS" }
+                );
+                assert!(same_sign, "{name}: sign differs from Veres");
+                assert!(e < 0.20, "{name} differs by {:.1} % from Veres", 100.0 * e);
+            }
+        }
+    }
+    eprintln!("S175 strip theory against Veres:\n{report}");
+}

@@ -1,10 +1,12 @@
 //! Hydrodynamic coefficients: the common frequency-domain data type, 2D section
-//! hydrodynamics (Frank close-fit), strip theory, retardation kernels, and the documented
-//! estimate of the constant added-mass matrix used until a∞ comes from the data.
+//! hydrodynamics (Frank close-fit), strip theory, retardation kernels, the import of
+//! WAMIT-format and ShipX Veres files, and the documented estimate of the constant
+//! added-mass matrix used until a∞ comes from the data.
 
 pub mod coefficients;
 pub mod estimate;
 pub mod frank;
 pub mod green2d;
+pub mod import;
 pub mod retardation;
 pub mod strip;
