@@ -572,3 +572,92 @@ fn val_capytaine_box_total_is_froude_krylov_plus_scattering() {
         }
     }
 }
+
+/// Kernels from imported data must give the data back: b(ω) and a(ω) rebuilt from each
+/// retardation function (cosine and sine transforms with the file's own a∞) within 3 %
+/// of the entry's largest value over the input band. Returns the worst errors.
+fn kernel_round_trip(
+    data: &HydroData,
+    entries: &[(usize, usize)],
+    band_max_rad_s: f64,
+) -> (f64, f64, f64) {
+    use rollrisk::hydro::retardation::{KernelOptions, RetardationKernels};
+    let r = &data.radiation;
+    // The kernel sees the data up to `band_max_rad_s` (the trustworthy band).
+    let keep: Vec<usize> = (0..r.omega_rad_s.len())
+        .filter(|&n| r.omega_rad_s[n] <= band_max_rad_s)
+        .collect();
+    let band = rollrisk::hydro::coefficients::RadiationCoefficients {
+        omega_rad_s: keep.iter().map(|&n| r.omega_rad_s[n]).collect(),
+        added_mass: keep.iter().map(|&n| r.added_mass[n]).collect(),
+        damping: keep.iter().map(|&n| r.damping[n]).collect(),
+        ..r.clone()
+    };
+    let k =
+        RetardationKernels::compute(&band, nalgebra::Matrix6::zeros(), KernelOptions::default())
+            .unwrap();
+    let rebuilt = k.reconstruct(&band.omega_rad_s);
+    let (mut worst_a, mut worst_b) = (0.0f64, 0.0f64);
+    for &(i, j) in entries {
+        let b_max = band
+            .damping
+            .iter()
+            .map(|m| m[(i, j)].abs())
+            .fold(0.0, f64::max);
+        let a_max = band
+            .added_mass
+            .iter()
+            .map(|m| m[(i, j)].abs())
+            .fold(0.0, f64::max);
+        for n in 0..band.omega_rad_s.len() {
+            worst_b =
+                worst_b.max((rebuilt.damping[n][(i, j)] - band.damping[n][(i, j)]).abs() / b_max);
+            worst_a = worst_a
+                .max((rebuilt.added_mass[n][(i, j)] - band.added_mass[n][(i, j)]).abs() / a_max);
+        }
+    }
+    (worst_a, worst_b, k.memory_s())
+}
+
+/// The WAMIT tanker: kernels computed from the genuine WAMIT file and round-tripped over
+/// the band the mesh resolves (ω ≤ 2.11 rad/s, eight panels per wavelength; above it the
+/// file's damping turns negative). a∞ is the file's PER = 0 value.
+#[test]
+fn val_reference_data_wamit_tanker_kernel_round_trip() {
+    let Some((data, _)) = tanker() else { return };
+    let (a, b, memory) = kernel_round_trip(
+        &data,
+        &[(1, 1), (2, 2), (3, 3), (4, 4), (5, 5), (2, 4), (1, 5)],
+        2.11,
+    );
+    eprintln!(
+        "tanker kernels: round trip a {:.2} %, b {:.2} % of the entry's max, memory {memory:.0} s",
+        100.0 * a,
+        100.0 * b
+    );
+    assert!(a < 0.03 && b < 0.03, "a {a}, b {b}");
+}
+
+/// The Capytaine box (a real BEM fixture in WAMIT format): its kernels are computed and
+/// give back b(ω) over the band. The fixture's band ends at 2.5 rad/s, where the small
+/// box's heave damping is still a large part of its peak, so a(ω) — which depends on the
+/// damping beyond the band through the Kramers–Kronig relation — cannot be rebuilt from
+/// these data; the test states that reason instead of a tolerance.
+#[test]
+fn val_capytaine_box_kernel_round_trip() {
+    let data = capytaine_box(false);
+    let (_, b, memory) = kernel_round_trip(&data, &[(1, 1), (2, 2), (3, 3), (4, 4)], f64::INFINITY);
+    let b33: Vec<f64> = data.radiation.damping.iter().map(|m| m[(2, 2)]).collect();
+    let peak = b33.iter().copied().fold(0.0, f64::max);
+    let end = b33[b33.len() - 1] / peak;
+    eprintln!(
+        "Capytaine box kernels: b round trip {:.2} % of the entry's max, memory {memory:.0} s; b33 at the band's end {:.0} % of its peak",
+        100.0 * b,
+        100.0 * end
+    );
+    assert!(b < 0.03, "b {b}");
+    assert!(
+        end > 0.2,
+        "the band now reaches the damping's decay: check a(ω) too"
+    );
+}
