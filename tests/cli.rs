@@ -728,3 +728,87 @@ fn kernels_writes_tables_and_figure() {
         .unwrap();
     assert!(k.len() > 36 * 100);
 }
+
+/// A ship file can name an imported data set: `[hydrodynamics] source = "wamit"` with the
+/// Capytaine box-barge fixture (10 × 4 m, draught 2 m, origin on the waterline amidships,
+/// CG 1 m below it). `kernels` then writes the excitation table too, with the fixture's
+/// five headings.
+#[test]
+fn kernels_from_an_imported_wamit_data_set() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut csv = String::from("x_m,z_m,half_breadth_m\n");
+    for i in 0..5 {
+        let x = 2.5 * f64::from(i);
+        csv += &format!("{x},0,0\n{x},0,2\n{x},4,2\n");
+    }
+    std::fs::write(dir.path().join("box.csv"), csv).unwrap();
+    let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/capytaine_box/box");
+    let ship = format!(
+        r#"name = "box barge"
+[hull]
+offsets = "box.csv"
+lpp_m = 10.0
+draught_m = 2.0
+closed_at_m = 4.0
+[mass]
+lcg_m = 5.0
+kg_m = 1.0
+kxx_m = 1.5
+kyy_m = 2.5
+[resistance]
+method = "ct_table"
+ct = [[0.0, 0.004], [1.0, 0.004]]
+[propellers]
+count = 1
+diameter_m = 1.0
+kt = [0.4, -0.3]
+wake_fraction = 0.1
+thrust_deduction = 0.1
+x_ap_m = 0.5
+z_bl_m = 1.0
+[rudders]
+count = 1
+area_m2 = 1.0
+span_m = 1.0
+x_ap_m = 0.2
+z_bl_m = 1.0
+[hydrodynamics]
+source = "wamit"
+files = "{}"
+"#,
+        fixture.display()
+    );
+    let ship_path = dir.path().join("box.toml");
+    std::fs::write(&ship_path, ship).unwrap();
+    let out = dir.path().join("k");
+    let run = rollrisk()
+        .args(["kernels", &display(&ship_path), "--out", &display(&out)])
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let headings = rollrisk::io::parquet::read_parquet_f64_column(
+        &out.join("excitation.parquet"),
+        "heading_deg",
+    )
+    .unwrap();
+    let mut distinct: Vec<i64> = headings.iter().map(|h| h.round() as i64).collect();
+    distinct.sort_unstable();
+    distinct.dedup();
+    assert_eq!(distinct.len(), 5, "{distinct:?}");
+    // A missing data set is a config error naming the key.
+    let bad = std::fs::read_to_string(&ship_path)
+        .unwrap()
+        .replace(&fixture.display().to_string(), "nope");
+    std::fs::write(&ship_path, bad).unwrap();
+    let run = rollrisk()
+        .args(["kernels", &display(&ship_path), "--out", &display(&out)])
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(err.contains("key `hydrodynamics.files`"), "{err}");
+}

@@ -15,9 +15,11 @@ use std::sync::Arc;
 use nalgebra::Matrix6;
 
 use super::CommandError;
-use crate::config::ship::ShipConfig;
+use crate::config::ship::{HydrodynamicsSource, ShipConfig};
 use crate::hydro::coefficients::{HydroData, RadiationCoefficients};
 use crate::hydro::frank::FrankOptions;
+use crate::hydro::import::veres::read_veres;
+use crate::hydro::import::wamit::{WamitFiles, WamitOptions, read_wamit};
 use crate::hydro::retardation::{KernelOptions, RetardationKernels};
 use crate::hydro::strip::StripModel;
 use crate::io::Table;
@@ -43,41 +45,83 @@ pub struct Hydrodynamics {
     pub kernels: Arc<RetardationKernels>,
 }
 
-/// Compute the ship's hydrodynamics (built-in strip theory) and kernels at `speed_m_s`.
+/// Compute the ship's hydrodynamics (built-in strip theory, or the data set the ship
+/// file names under `[hydrodynamics]`) and kernels at `speed_m_s` (imported sets: the
+/// WAMIT data are at zero speed; from Veres the speed closest to `speed_m_s`).
 ///
 /// # Errors
-/// [`CommandError::Config`] for a bad ship file, [`CommandError::Runtime`] when strip
-/// theory or the kernels fail.
+/// [`CommandError::Config`] for a bad ship file or data set, [`CommandError::Runtime`]
+/// when strip theory or the kernels fail.
 pub fn compute(ship_path: &Path, speed_m_s: f64) -> Result<(Ship, Hydrodynamics), CommandError> {
     let cfg = ShipConfig::from_file(ship_path)?;
     let ship = Ship::from_config(&cfg)?;
     let runtime = |e: crate::error::HydroError| {
         CommandError::Runtime(format!("{}: {e}", ship_path.display()))
     };
-    let options = FrankOptions {
-        rho_kg_m3: cfg.rho_kg_m3,
-        g_m_s2: cfg.g_m_s2,
-        ..FrankOptions::default()
+    let data_error = |e: crate::error::HydroDataError| CommandError::Runtime(e.to_string());
+    let data = match &cfg.hydrodynamics {
+        HydrodynamicsSource::Strip => {
+            let options = FrankOptions {
+                rho_kg_m3: cfg.rho_kg_m3,
+                g_m_s2: cfg.g_m_s2,
+                ..FrankOptions::default()
+            };
+            let model = StripModel::new(&ship.hull, ship.draught_m, ship.lcg_m, ship.kg_m, options)
+                .map_err(runtime)?;
+            let radiation: RadiationCoefficients = model
+                .radiation(
+                    &default_strip_frequencies(),
+                    speed_m_s,
+                    ship.mass_matrix.added[(0, 0)],
+                )
+                .map_err(runtime)?;
+            HydroData {
+                source: "strip".to_string(),
+                radiation,
+                excitation: None,
+                hydrostatic_stiffness: None,
+            }
+        }
+        HydrodynamicsSource::Wamit {
+            stem,
+            ulen_m,
+            origin_x_ap_m,
+            origin_z_bl_m,
+        } => {
+            let options = WamitOptions {
+                ulen_m: *ulen_m,
+                rho_kg_m3: cfg.rho_kg_m3,
+                g_m_s2: cfg.g_m_s2,
+                // The CG relative to the file's origin, WAMIT axes (x forward, y port, z up).
+                cg_wamit_m: nalgebra::Vector3::new(
+                    ship.lcg_m - origin_x_ap_m,
+                    0.0,
+                    ship.kg_m - origin_z_bl_m,
+                ),
+                ..WamitOptions::default()
+            };
+            read_wamit(&WamitFiles::from_stem(stem), &options).map_err(data_error)?
+        }
+        HydrodynamicsSource::Veres { re7, re8 } => {
+            let veres = read_veres(re7, re8.as_deref()).map_err(data_error)?;
+            veres
+                .hydro
+                .into_iter()
+                .min_by(|a, b| {
+                    (a.radiation.speed_m_s - speed_m_s)
+                        .abs()
+                        .total_cmp(&(b.radiation.speed_m_s - speed_m_s).abs())
+                })
+                .ok_or_else(|| {
+                    CommandError::Runtime(format!("{}: no speeds in the data", re7.display()))
+                })?
+        }
     };
-    let model = StripModel::new(&ship.hull, ship.draught_m, ship.lcg_m, ship.kg_m, options)
-        .map_err(runtime)?;
-    let radiation: RadiationCoefficients = model
-        .radiation(
-            &default_strip_frequencies(),
-            speed_m_s,
-            ship.mass_matrix.added[(0, 0)],
-        )
-        .map_err(runtime)?;
     // b∞: zero at zero speed; at speed the STF cross terms keep U·a∞-type limits.
-    let damping_inf = damping_limit(&radiation);
-    let kernels = RetardationKernels::compute(&radiation, damping_inf, KernelOptions::default())
-        .map_err(runtime)?;
-    let data = HydroData {
-        source: "strip".to_string(),
-        radiation,
-        excitation: None,
-        hydrostatic_stiffness: None,
-    };
+    let damping_inf = damping_limit(&data.radiation);
+    let kernels =
+        RetardationKernels::compute(&data.radiation, damping_inf, KernelOptions::default())
+            .map_err(runtime)?;
     Ok((ship, Hydrodynamics { data, kernels }))
 }
 

@@ -191,6 +191,48 @@ pub struct RawWater {
     pub gravity_m_s2: Option<f64>,
 }
 
+/// `[hydrodynamics]`: where the frequency-domain data come from.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawHydrodynamics {
+    /// `"strip"` (built-in strip theory, the default), `"wamit"` or `"veres"`.
+    pub source: Option<String>,
+    /// WAMIT-format files: the path stem (`box` for box.1, box.3, …), relative to the
+    /// ship file. ShipX Veres: the `.re7` file (the `.re8` beside it is read if present).
+    pub files: Option<PathBuf>,
+    /// WAMIT length scale ULEN, m (default 1, as Capytaine writes).
+    pub ulen_m: Option<f64>,
+    /// x of the WAMIT body origin from the AP, m (default: the LCG).
+    pub origin_x_ap_m: Option<f64>,
+    /// z of the WAMIT body origin above the baseline, m (default: the design waterline).
+    pub origin_z_bl_m: Option<f64>,
+}
+
+/// The validated data source.
+#[derive(Clone, Debug, PartialEq)]
+pub enum HydrodynamicsSource {
+    /// Built-in strip theory.
+    Strip,
+    /// WAMIT-format files.
+    Wamit {
+        /// Path stem.
+        stem: PathBuf,
+        /// ULEN, m.
+        ulen_m: f64,
+        /// Body origin x from the AP, m.
+        origin_x_ap_m: f64,
+        /// Body origin z above the baseline, m.
+        origin_z_bl_m: f64,
+    },
+    /// ShipX Veres files.
+    Veres {
+        /// The `.re7`.
+        re7: PathBuf,
+        /// The `.re8`, when present beside it.
+        re8: Option<PathBuf>,
+    },
+}
+
 /// The whole ship file as written.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -219,6 +261,9 @@ pub struct RawShip {
     /// Water properties.
     #[serde(default)]
     pub water: RawWater,
+    /// Frequency-domain data source.
+    #[serde(default)]
+    pub hydrodynamics: RawHydrodynamics,
 }
 
 /// Resistance as validated.
@@ -268,6 +313,8 @@ pub struct ShipConfig {
     pub nu_m2_s: f64,
     /// Gravity, m/s².
     pub g_m_s2: f64,
+    /// Frequency-domain data source.
+    pub hydrodynamics: HydrodynamicsSource,
 }
 
 impl ShipConfig {
@@ -494,7 +541,64 @@ impl ShipConfig {
         )?;
         let base = path.parent().unwrap_or_else(|| Path::new("."));
         let offsets_path = base.join(&h.offsets);
+        let hd = &raw.hydrodynamics;
+        let files = || {
+            hd.files.as_ref().map(|f| base.join(f)).ok_or_else(|| {
+                c.error(
+                    "hydrodynamics.files",
+                    "missing",
+                    "given for an imported data set (path relative to the ship file)",
+                )
+            })
+        };
+        let hydrodynamics = match hd.source.as_deref() {
+            None | Some("strip") => HydrodynamicsSource::Strip,
+            Some("wamit") => {
+                let stem = files()?;
+                let mut radiation = stem.as_os_str().to_owned();
+                radiation.push(".1");
+                if !Path::new(&radiation).is_file() {
+                    return Err(c.error(
+                        "hydrodynamics.files",
+                        format!("\"{}\"", stem.display()),
+                        "the stem of an existing WAMIT .1 file",
+                    ));
+                }
+                HydrodynamicsSource::Wamit {
+                    stem,
+                    ulen_m: c.in_open_closed(
+                        "hydrodynamics.ulen_m",
+                        hd.ulen_m.unwrap_or(1.0),
+                        0.0,
+                        1000.0,
+                        "m",
+                    )?,
+                    origin_x_ap_m: hd.origin_x_ap_m.unwrap_or(m.lcg_m),
+                    origin_z_bl_m: hd.origin_z_bl_m.unwrap_or(h.draught_m),
+                }
+            }
+            Some("veres") => {
+                let re7 = files()?;
+                if !re7.is_file() {
+                    return Err(c.error(
+                        "hydrodynamics.files",
+                        format!("\"{}\"", re7.display()),
+                        "an existing Veres .re7 file",
+                    ));
+                }
+                let re8 = Some(re7.with_extension("re8")).filter(|p| p.is_file());
+                HydrodynamicsSource::Veres { re7, re8 }
+            }
+            Some(other) => {
+                return Err(c.error(
+                    "hydrodynamics.source",
+                    format!("\"{other}\""),
+                    "\"strip\", \"wamit\" or \"veres\"",
+                ));
+            }
+        };
         Ok(Self {
+            hydrodynamics,
             path: path.to_path_buf(),
             offsets_path,
             closed_at_m: h.closed_at_m,
