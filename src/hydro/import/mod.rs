@@ -204,6 +204,38 @@ pub(crate) fn wrap_heading_rad(mut mu: f64) -> f64 {
     mu
 }
 
+/// Headings of a file, each `(angle_deg, line)` in the file's own convention, mapped to
+/// the engine's relative heading μ by `to_mu_rad`, wrapped and sorted. Returns
+/// `(μ, index into headings)` in increasing μ. Two headings that are the same direction
+/// are an error naming both lines; `label` names the file's heading column in it.
+pub(crate) fn sorted_headings(
+    path: &std::path::Path,
+    headings: &[(f64, usize)],
+    to_mu_rad: impl Fn(f64) -> f64,
+    label: &str,
+) -> Result<Vec<(f64, usize)>, crate::error::HydroDataError> {
+    let mut order: Vec<(f64, usize)> = headings
+        .iter()
+        .enumerate()
+        .map(|(k, (angle_deg, _))| (wrap_heading_rad(to_mu_rad(*angle_deg)), k))
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for w in order.windows(2) {
+        if (w[1].0 - w[0].0).abs() < 1e-9 {
+            let (b0, b1) = (headings[w[0].1], headings[w[1].1]);
+            return Err(text::inconsistent(
+                path,
+                b1.1,
+                format!(
+                    "{label}{}° and {label}{}° (line {}) are the same direction",
+                    b1.0, b0.0, b0.1
+                ),
+            ));
+        }
+    }
+    Ok(order)
+}
+
 /// Number of rotational DOFs (roll, pitch, yaw) among the given DOF indices 0–5: the
 /// power of the length scale beyond the base one in WAMIT's non-dimensionalisation.
 pub(crate) fn rotational_count(dofs: &[usize]) -> i32 {

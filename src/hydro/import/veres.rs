@@ -60,7 +60,7 @@ use rustfft::num_complex::Complex64;
 use super::text::{Cursor, Row, TextFile, bad_value, inconsistent};
 use super::{
     VERES_TO_BODY, flip_axes, flip_matrix, move_excitation, move_matrix_reference, move_radiation,
-    wrap_heading_rad,
+    sorted_headings,
 };
 use crate::error::HydroDataError;
 use crate::hydro::coefficients::{ExcitationForces, HydroData, RadiationCoefficients};
@@ -580,26 +580,12 @@ fn read_re8(
 
 /// Veres headings to μ = 180° − β, sorted, as [`ExcitationForces`] in Veres axes.
 fn excitation_of(s: &Re8Speed, path: &Path) -> Result<ExcitationForces, HydroDataError> {
-    let mut order: Vec<(f64, usize)> = s
-        .heading_deg
-        .iter()
-        .enumerate()
-        .map(|(k, (beta, _))| (wrap_heading_rad((180.0 - beta).to_radians()), k))
-        .collect();
-    order.sort_by(|a, b| a.0.total_cmp(&b.0));
-    for w in order.windows(2) {
-        if (w[1].0 - w[0].0).abs() < 1e-9 {
-            let (b0, b1) = (s.heading_deg[w[0].1], s.heading_deg[w[1].1]);
-            return Err(inconsistent(
-                path,
-                b1.1,
-                format!(
-                    "heading {}° and heading {}° (line {}) are the same direction",
-                    b1.0, b0.0, b0.1
-                ),
-            ));
-        }
-    }
+    let order = sorted_headings(
+        path,
+        &s.heading_deg,
+        |beta| (180.0 - beta).to_radians(),
+        "heading ",
+    )?;
     // [heading][frequency] → [frequency][heading in μ order]
     let transpose = |by_heading: &Vec<Vec<[Complex64; 6]>>| -> Vec<Vec<[Complex64; 6]>> {
         (0..s.omega.len())

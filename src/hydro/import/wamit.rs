@@ -60,7 +60,7 @@ use nalgebra::{Matrix6, Vector3};
 use rustfft::num_complex::Complex64;
 
 use super::text::{TextFile, bad_value, inconsistent, parse_dof, parse_number};
-use super::{WAMIT_TO_BODY, flip_axes, move_reference_point, rotational_count, wrap_heading_rad};
+use super::{WAMIT_TO_BODY, flip_axes, move_reference_point, rotational_count, sorted_headings};
 use crate::error::HydroDataError;
 use crate::hydro::coefficients::{ExcitationForces, HydroData, RadiationCoefficients};
 
@@ -800,26 +800,7 @@ fn assemble_excitation(
     fk: Option<ExcitationGrid>,
     path: &Path,
 ) -> Result<ExcitationForces, HydroDataError> {
-    let mut order: Vec<(f64, usize)> = total
-        .beta_deg
-        .iter()
-        .enumerate()
-        .map(|(k, (beta, _))| (wrap_heading_rad(-beta.to_radians()), k))
-        .collect();
-    order.sort_by(|a, b| a.0.total_cmp(&b.0));
-    for w in order.windows(2) {
-        if (w[1].0 - w[0].0).abs() < 1e-9 {
-            let (b0, b1) = (total.beta_deg[w[0].1], total.beta_deg[w[1].1]);
-            return Err(inconsistent(
-                path,
-                b1.1,
-                format!(
-                    "BETA = {}° and BETA = {}° (line {}) are the same direction",
-                    b1.0, b0.0, b0.1
-                ),
-            ));
-        }
-    }
+    let order = sorted_headings(path, &total.beta_deg, |beta| -beta.to_radians(), "BETA = ")?;
     let reorder = |values: &Vec<Vec<[Complex64; 6]>>| -> Vec<Vec<[Complex64; 6]>> {
         values
             .iter()
