@@ -9,9 +9,8 @@ use std::path::Path;
 
 use rollrisk::hull::Hull;
 use rollrisk::hull::mgf::read_mgf;
-use rollrisk::hydro::frank::FrankOptions;
 use rollrisk::hydro::import::veres::read_veres;
-use rollrisk::hydro::strip::{StripModel, strip_matrices};
+use rollrisk::hydro::strip::strip_matrices;
 use rollrisk::io::svg::{Panel, Series, write_panels};
 
 fn main() -> anyhow::Result<()> {
@@ -20,19 +19,7 @@ fn main() -> anyhow::Result<()> {
     let veres = read_veres(&dir.join("input.re7"), None)?;
     let mgf = read_mgf(&dir.join("shipx_geometry.mgf"))?;
     let hull = Hull::from_offsets(&mgf.offsets, 11.0, &dir)?;
-    let lcg_ap = 0.5 * veres.lpp_m - veres.lcg_aft_of_midship_m;
-    let options = FrankOptions {
-        rho_kg_m3: veres.rho_kg_m3,
-        g_m_s2: veres.g_m_s2,
-        ..FrankOptions::default()
-    };
-    let model = StripModel::new(
-        &hull,
-        veres.draught_m,
-        lcg_ap,
-        veres.vcg_above_baseline_m,
-        options,
-    )?;
+    let model = veres.strip_model(&hull)?;
     let fn_of = |u: f64| u / (veres.g_m_s2 * veres.lpp_m).sqrt();
     let mut panels = Vec::new();
     for (h, entries) in [

@@ -9,6 +9,7 @@ use crate::common::ropax;
 
 type StripData = (
     rollrisk::ship::Ship,
+    StripModel,
     rollrisk::hydro::coefficients::RadiationCoefficients,
 );
 
@@ -34,7 +35,7 @@ fn compute_ropax_strip() -> StripData {
     let omega: Vec<f64> = (0..100).map(|i| 0.05 + 0.05 * f64::from(i)).collect();
     let a11 = ship.mass_matrix.added[(0, 0)];
     let coeffs = model.radiation(&omega, 0.0, a11).unwrap();
-    (ship, coeffs)
+    (ship, model, coeffs)
 }
 
 /// Physical checks of the RoPax strip coefficients at zero speed: a and b symmetric
@@ -42,7 +43,7 @@ fn compute_ropax_strip() -> StripData {
 /// end, and a33 tending to the infinite-frequency value from above.
 #[test]
 fn inv_ropax_strip_coefficients_are_physical() {
-    let (ship, c) = ropax_strip();
+    let (_, model, c) = ropax_strip();
     for (k, (a, b)) in c.added_mass.iter().zip(&c.damping).enumerate() {
         let w = c.omega_rad_s[k];
         assert!(
@@ -61,14 +62,6 @@ fn inv_ropax_strip_coefficients_are_physical() {
     let peak = b33.iter().copied().fold(0.0, f64::max);
     // Heave damping vanishes at both ends: b33 ∝ ω as ω → 0 (the radiated wave amplitude
     // ratio goes as KB) and decays with e^{−2KT} at high frequency.
-    let model = StripModel::new(
-        &ship.hull,
-        ship.draught_m,
-        ship.lcg_m,
-        ship.kg_m,
-        FrankOptions::default(),
-    )
-    .unwrap();
     for w in [0.005, 8.0] {
         let (_, b) = rollrisk::hydro::strip::strip_matrices(&model.strips(w).unwrap(), w, 0.0);
         assert!(
@@ -96,7 +89,7 @@ fn inv_ropax_strip_coefficients_are_physical() {
 /// 3 % of the entry's largest value over the input band.
 #[test]
 fn val_ropax_strip_kernel_round_trip() {
-    let (_, c) = ropax_strip();
+    let (_, _, c) = ropax_strip();
     let k = RetardationKernels::compute(c, Matrix6::zeros(), KernelOptions::default()).unwrap();
     let r = k.reconstruct(&c.omega_rad_s);
     for (i, j) in [

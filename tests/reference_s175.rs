@@ -47,9 +47,8 @@ fn val_reference_data_s175_mgf_hydrostatics() {
     assert!((h.kb_m - 5.207).abs() < 0.01 * 5.207);
 }
 
-use rollrisk::hydro::frank::FrankOptions;
 use rollrisk::hydro::import::veres::read_veres;
-use rollrisk::hydro::strip::{StripModel, strip_matrices};
+use rollrisk::hydro::strip::strip_matrices;
 
 /// One coefficient compared over the band where Veres's damping of the same mode is at
 /// least half its peak ("around the peak"): the largest difference relative to the
@@ -73,20 +72,7 @@ fn val_reference_data_s175_strip_theory_against_veres() {
     let veres = read_veres(&dir.join("input.re7"), None).unwrap();
     let mgf = read_mgf(&dir.join("shipx_geometry.mgf")).unwrap();
     let hull = Hull::from_offsets(&mgf.offsets, 11.0, &dir).unwrap();
-    let lcg_ap = 0.5 * veres.lpp_m - veres.lcg_aft_of_midship_m;
-    let options = FrankOptions {
-        rho_kg_m3: veres.rho_kg_m3,
-        g_m_s2: veres.g_m_s2,
-        ..FrankOptions::default()
-    };
-    let model = StripModel::new(
-        &hull,
-        veres.draught_m,
-        lcg_ap,
-        veres.vcg_above_baseline_m,
-        options,
-    )
-    .unwrap();
+    let model = veres.strip_model(&hull).unwrap();
     let g = veres.g_m_s2;
     let fn_of = |u: f64| u / (g * veres.lpp_m).sqrt();
     let mut report = String::new();

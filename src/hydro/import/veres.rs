@@ -91,6 +91,33 @@ pub struct VeresData {
     pub g_m_s2: f64,
 }
 
+impl VeresData {
+    /// The built-in strip model of the ship these data describe: `hull` at the Veres
+    /// draught, with the CG at its LCG (converted from "aft of Lpp/2" to "from the AP")
+    /// and VCG, in the run's water — for comparing the two strip theories.
+    ///
+    /// # Errors
+    /// [`crate::error::HydroError::Strip`] when the hull has too few immersed stations.
+    pub fn strip_model(
+        &self,
+        hull: &crate::hull::Hull,
+    ) -> Result<crate::hydro::strip::StripModel, crate::error::HydroError> {
+        let options = crate::hydro::frank::FrankOptions {
+            rho_kg_m3: self.rho_kg_m3,
+            g_m_s2: self.g_m_s2,
+            ..crate::hydro::frank::FrankOptions::default()
+        };
+        let lcg_from_ap_m = 0.5 * self.lpp_m - self.lcg_aft_of_midship_m;
+        crate::hydro::strip::StripModel::new(
+            hull,
+            self.draught_m,
+            lcg_from_ap_m,
+            self.vcg_above_baseline_m,
+            options,
+        )
+    }
+}
+
 /// The numeric header lines 7–9 shared by both files.
 #[derive(Clone, Copy, Debug)]
 struct Header {
