@@ -43,11 +43,12 @@ impl Checker {
         hi: f64,
         unit: &str,
     ) -> Result<f64, ConfigError> {
-        if value.is_finite() && value > lo && value <= hi {
-            Ok(value)
-        } else {
-            Err(self.error(key, value, format!("in ({lo}, {hi}] {unit}").trim_end()))
-        }
+        self.within(
+            key,
+            value,
+            value > lo && value <= hi,
+            &format!("in ({lo}, {hi}] {unit}"),
+        )
     }
 
     /// `lo ≤ value ≤ hi`.
@@ -62,10 +63,26 @@ impl Checker {
         hi: f64,
         unit: &str,
     ) -> Result<f64, ConfigError> {
-        if value.is_finite() && value >= lo && value <= hi {
+        self.within(
+            key,
+            value,
+            value >= lo && value <= hi,
+            &format!("in [{lo}, {hi}] {unit}"),
+        )
+    }
+
+    /// `value` when it is finite and `inside`, else the error with `allowed`.
+    fn within(
+        &self,
+        key: &str,
+        value: f64,
+        inside: bool,
+        allowed: &str,
+    ) -> Result<f64, ConfigError> {
+        if value.is_finite() && inside {
             Ok(value)
         } else {
-            Err(self.error(key, value, format!("in [{lo}, {hi}] {unit}").trim_end()))
+            Err(self.error(key, value, allowed.trim_end()))
         }
     }
 
