@@ -264,3 +264,42 @@ impl WaveError {
         }
     }
 }
+
+/// Input that the non-linear wave-force models (Froude–Krylov and hydrostatics) cannot
+/// use: a bad wave component, a bad option or a bad ship value.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum WaveForceError {
+    /// A wave component with a value outside its range.
+    #[error("wave component {index}: `{field}` = {value}: must be {allowed}")]
+    BadComponent {
+        /// 0-based index of the component.
+        index: usize,
+        /// The field of `WaveComponents`, e.g. `amplitude_m`.
+        field: String,
+        /// The offending value.
+        value: f64,
+        /// The allowed range in words.
+        allowed: String,
+    },
+    /// The component arrays do not have the same length.
+    #[error("wave components: `{field}` has {found} entries, `omega_rad_s` has {expected}")]
+    LengthMismatch {
+        /// The field with the wrong length.
+        field: String,
+        /// Its length.
+        found: usize,
+        /// The length of `omega_rad_s`.
+        expected: usize,
+    },
+    /// An option or ship value outside its range.
+    #[error("`{key}` = {value}: must be {allowed}")]
+    OutOfRange {
+        /// The option or value, e.g. `max_panel_size_m`.
+        key: String,
+        /// The offending value as written.
+        value: String,
+        /// The allowed range in words.
+        allowed: String,
+    },
+}

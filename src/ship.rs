@@ -7,8 +7,9 @@ use nalgebra::{Matrix3, Matrix6, Vector3};
 
 use crate::config::ship::{ResistanceConfig, ShipConfig};
 use crate::dynamics::mass_matrix::MassMatrix;
-use crate::error::{ConfigError, HydrostaticsError, SimError};
+use crate::error::{ConfigError, HydrostaticsError, SimError, WaveForceError};
 use crate::forces::calm_water::CalmWaterForces;
+use crate::forces::froude_krylov::{CalmPosition, WettedHull};
 use crate::forces::hydrostatic::HydrostaticForce;
 use crate::forces::manoeuvring::{CrossFlowStrip, LinearDerivatives, ManoeuvringHull};
 use crate::forces::propeller::Propeller;
@@ -425,6 +426,27 @@ impl Ship {
             rudder_rate_rad_s: cfg.rudder_rate_rad_s,
             warnings,
         })
+    }
+
+    /// The ship as the non-linear wave-force models need it
+    /// ([`crate::forces::froude_krylov`]): hull, CG, mass, water and the calm-water
+    /// equilibrium.
+    ///
+    /// # Errors
+    /// [`WaveForceError`] when a value is out of range (not for a ship that assembled).
+    pub fn wetted_hull(&self) -> Result<WettedHull, WaveForceError> {
+        WettedHull::new(
+            &self.hull,
+            self.lcg_m,
+            self.kg_m,
+            self.mass_kg,
+            self.forces.rho_kg_m3,
+            self.forces.hydrostatic.g_m_s2(),
+            CalmPosition {
+                z_g_m: self.equilibrium.z_g_m,
+                pitch_rad: self.equilibrium.pitch_rad,
+            },
+        )
     }
 
     /// The state at rest in the equilibrium floating position, heading `heading_rad`,

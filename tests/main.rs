@@ -2,6 +2,7 @@
 
 mod cli;
 mod common;
+mod froude_krylov;
 mod hydrodynamics;
 mod invariants;
 mod reference;

@@ -149,6 +149,12 @@ impl HydrostaticForce {
     pub fn mass_kg(&self) -> f64 {
         self.mass_kg
     }
+
+    /// Gravity, m/s².
+    #[must_use]
+    pub fn g_m_s2(&self) -> f64 {
+        self.g_m_s2
+    }
 }
 
 impl ForceModel for HydrostaticForce {

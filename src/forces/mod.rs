@@ -7,6 +7,7 @@
 
 pub mod calm_water;
 pub mod diffraction;
+pub mod froude_krylov;
 pub mod hydrostatic;
 pub mod manoeuvring;
 pub mod propeller;

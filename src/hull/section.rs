@@ -36,6 +36,126 @@ impl SectionIntegrals {
     }
 }
 
+/// Area, first and second moments of the wetted part of a section.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SectionMoments {
+    /// Area and first moments.
+    pub first: SectionIntegrals,
+    /// ∫ y² dA, m⁴.
+    pub yy_m4: f64,
+    /// ∫ y z dA, m⁴.
+    pub yz_m4: f64,
+    /// ∫ z² dA, m⁴.
+    pub zz_m4: f64,
+    /// Third moments (∫ y³, ∫ y² z, ∫ y z², ∫ z³) dA, m⁵.
+    pub third_m5: [f64; 4],
+}
+
+/// Green's-theorem terms of the second moments of one edge (p, q), c = y_p z_q − y_q z_p:
+/// (c (y_p² + y_p y_q + y_q²), c (y_p z_q + 2 y_p z_p + 2 y_q z_q + y_q z_p),
+/// c (z_p² + z_p z_q + z_q²)); the moments are their sums over 12, 24 and 12.
+#[inline]
+fn edge_second_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 3] {
+    let cross = p[0] * q[1] - q[0] * p[1];
+    [
+        cross * (p[0] * p[0] + p[0] * q[0] + q[0] * q[0]),
+        cross * (p[0] * q[1] + 2.0 * p[0] * p[1] + 2.0 * q[0] * q[1] + q[0] * p[1]),
+        cross * (p[1] * p[1] + p[1] * q[1] + q[1] * q[1]),
+    ]
+}
+
+/// Green's-theorem terms of the third moments of one edge (p, q): with
+/// c = y_p z_q − y_q z_p, ∫y³ dA = Σ c (y_p + y_q)(y_p² + y_q²)/20,
+/// ∫z³ dA likewise, ∫y²z dA = Σ c [z_p (3y_p² + 2y_p y_q + y_q²) + z_q (y_p² + 2y_p y_q
+/// + 3y_q²)]/60, ∫yz² dA symmetrically (the exact integrals over the triangle of the
+/// origin and the edge); returned before the division.
+#[inline]
+fn edge_third_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 4] {
+    let cross = p[0] * q[1] - q[0] * p[1];
+    let ([yp, zp], [yq, zq]) = (p, q);
+    [
+        cross * (yp + yq) * (yp * yp + yq * yq),
+        cross * (zp * (3.0 * yp * yp + 2.0 * yp * yq + yq * yq)
+            + zq * (yp * yp + 2.0 * yp * yq + 3.0 * yq * yq)),
+        cross * (yp * (3.0 * zp * zp + 2.0 * zp * zq + zq * zq)
+            + yq * (zp * zp + 2.0 * zp * zq + 3.0 * zq * zq)),
+        cross * (zp + zq) * (zp * zp + zq * zq),
+    ]
+}
+
+/// Number of Green's-theorem sums of [`SectionMoments`]: area, 2 first, 3 second and
+/// 4 third moments.
+const MOMENT_TERMS: usize = 10;
+
+/// All Green's-theorem terms of one edge.
+#[inline]
+fn edge_all_terms(p: [f64; 2], q: [f64; 2]) -> [f64; MOMENT_TERMS] {
+    let (a, b, c) = (edge_terms(p, q), edge_second_terms(p, q), edge_third_terms(p, q));
+    [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], c[3]]
+}
+
+/// Running Green's-theorem sums of area, first, second and third moments.
+struct MomentAccumulator {
+    first: Option<[f64; 2]>,
+    last: [f64; 2],
+    terms: [f64; MOMENT_TERMS],
+}
+
+impl MomentAccumulator {
+    fn new() -> Self {
+        Self {
+            first: None,
+            last: [0.0; 2],
+            terms: [0.0; MOMENT_TERMS],
+        }
+    }
+
+    #[inline]
+    fn edge(&mut self, p: [f64; 2], q: [f64; 2]) {
+        let t = edge_all_terms(p, q);
+        for k in 0..MOMENT_TERMS {
+            self.terms[k] += t[k];
+        }
+    }
+
+    #[inline]
+    fn push(&mut self, p: [f64; 2]) {
+        match self.first {
+            None => self.first = Some(p),
+            Some(_) => self.edge(self.last, p),
+        }
+        self.last = p;
+    }
+
+    /// Add the precomputed terms of a path of edges from the current last vertex to
+    /// `end` (which becomes the last vertex).
+    #[inline]
+    fn add_path(&mut self, terms: &[f64; MOMENT_TERMS], end: [f64; 2]) {
+        for k in 0..MOMENT_TERMS {
+            self.terms[k] += terms[k];
+        }
+        self.last = end;
+    }
+
+    fn finish(mut self) -> SectionMoments {
+        if let Some(first) = self.first {
+            self.edge(self.last, first);
+        }
+        let t = self.terms;
+        SectionMoments {
+            first: SectionIntegrals {
+                area_m2: 0.5 * t[0],
+                moment_y_m3: t[1] / 6.0,
+                moment_z_m3: t[2] / 6.0,
+            },
+            yy_m4: t[3] / 12.0,
+            yz_m4: t[4] / 24.0,
+            zz_m4: t[5] / 12.0,
+            third_m5: [t[6] / 20.0, t[7] / 60.0, t[8] / 60.0, t[9] / 20.0],
+        }
+    }
+}
+
 /// Running Green's-theorem sums over the vertices of the clipped polygon.
 struct Accumulator {
     first: Option<[f64; 2]>,
@@ -150,6 +270,209 @@ struct Chunk {
     y_range: [f64; 2],
     z_range: [f64; 2],
     terms: [f64; 3],
+    /// The moment terms of all edges but the last (the edges joining the chunk's own
+    /// vertices).
+    inner_terms: [f64; MOMENT_TERMS],
+}
+
+impl Chunk {
+    /// Where the chunk's bounding box lies relative to the half-plane.
+    #[inline]
+    fn side_of(&self, h: HalfPlane) -> BoxSide {
+        // Extremes of a linear function over the box are at its corners.
+        let (ay0, ay1) = (h.a * self.y_range[0], h.a * self.y_range[1]);
+        let (bz0, bz1) = (h.b * self.z_range[0], h.b * self.z_range[1]);
+        if h.c + ay0.min(ay1) + bz0.min(bz1) >= 0.0 {
+            BoxSide::Inside
+        } else if h.c + ay0.max(ay1) + bz0.max(bz1) < 0.0 {
+            BoxSide::Outside
+        } else {
+            BoxSide::Crossed
+        }
+    }
+}
+
+/// Position of a chunk's bounding box relative to a half-plane.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum BoxSide {
+    Inside,
+    Outside,
+    Crossed,
+}
+
+/// The half-plane a·y + b·z + c ≥ 0 of a section's plane (y, z as the polygon's).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HalfPlane {
+    /// Coefficient of y, 1/m times the unit of the function.
+    pub a: f64,
+    /// Coefficient of z.
+    pub b: f64,
+    /// Constant term.
+    pub c: f64,
+}
+
+impl HalfPlane {
+    /// The half-plane where the function is non-negative.
+    #[must_use]
+    pub fn new(a: f64, b: f64, c: f64) -> Self {
+        Self { a, b, c }
+    }
+
+    /// The opposite half-plane (the complement, up to the boundary line).
+    #[must_use]
+    pub fn opposite(self) -> Self {
+        Self::new(-self.a, -self.b, -self.c)
+    }
+
+    #[inline]
+    fn value(&self, p: [f64; 2]) -> f64 {
+        self.a * p[0] + self.b * p[1] + self.c
+    }
+}
+
+/// One Sutherland–Hodgman stage against a half-plane, fed one vertex at a time. The
+/// first vertex is passed on at once when inside and the closing edge (last → first)
+/// only adds its crossing at the end: the output is the usual clipped cycle, rotated.
+///
+/// Every point carries a tag: "lies on the first stage's line". The first stage tags
+/// its crossings; the second tags a crossing when both ends of the cut edge are tagged
+/// (the edge lies on the first line, and so does any point of it).
+struct ClipStage {
+    line: HalfPlane,
+    /// True for the first stage: its crossings lie on the first line.
+    tags_crossings: bool,
+    first: Option<([f64; 2], f64, bool)>,
+    prev: Option<([f64; 2], f64, bool)>,
+}
+
+impl ClipStage {
+    fn new(line: HalfPlane, tags_crossings: bool) -> Self {
+        Self {
+            line,
+            tags_crossings,
+            first: None,
+            prev: None,
+        }
+    }
+
+    /// Feed `p` (with its tag); `emit` receives the vertices of the clipped cycle.
+    #[inline]
+    fn push(&mut self, p: [f64; 2], tag: bool, mut emit: impl FnMut([f64; 2], bool)) {
+        let v = self.line.value(p);
+        match self.prev {
+            None => self.first = Some((p, v, tag)),
+            Some((q, w, q_tag)) => {
+                if (w >= 0.0) != (v >= 0.0) {
+                    emit(crossing(q, w, p, v), self.tags_crossings || (q_tag && tag));
+                }
+            }
+        }
+        if v >= 0.0 {
+            emit(p, tag);
+        }
+        self.prev = Some((p, v, tag));
+    }
+
+    /// Close the cycle: the crossing of the edge last → first, if any.
+    fn finish(&mut self, mut emit: impl FnMut([f64; 2], bool)) {
+        if let (Some((q, w, q_tag)), Some((p, v, p_tag))) = (self.prev, self.first) {
+            if (w >= 0.0) != (v >= 0.0) {
+                emit(crossing(q, w, p, v), self.tags_crossings || (q_tag && p_tag));
+            }
+        }
+    }
+
+    /// Pretend the polygon vertices up to `p` were fed; valid when none of the skipped
+    /// ones would have produced output or all of them were inside.
+    #[inline]
+    fn jump_to(&mut self, p: [f64; 2]) {
+        self.prev = Some((p, self.line.value(p), false));
+    }
+}
+
+/// The point of the edge q → p where the half-plane function (w at q, v at p) is zero.
+#[inline]
+fn crossing(q: [f64; 2], w: f64, p: [f64; 2], v: f64) -> [f64; 2] {
+    let s = w / (w - v);
+    [q[0] + s * (p[0] - q[0]), q[1] + s * (p[1] - q[1])]
+}
+
+/// Two clip stages feeding the Green's-theorem sums; `on_first_line` receives each
+/// edge of the result that lies on the first stage's line (the cut), in the
+/// counter-clockwise order of the clipped polygon.
+struct TwoLineClip<F: FnMut([f64; 2], [f64; 2])> {
+    first: ClipStage,
+    second: ClipStage,
+    acc: MomentAccumulator,
+    last_tag: bool,
+    first_tag: bool,
+    on_first_line: F,
+}
+
+impl<F: FnMut([f64; 2], [f64; 2])> TwoLineClip<F> {
+    #[inline]
+    fn push(&mut self, p: [f64; 2]) {
+        let Self {
+            first,
+            second,
+            acc,
+            last_tag,
+            first_tag,
+            on_first_line,
+        } = self;
+        first.push(p, false, |q, q_tag| {
+            second.push(q, q_tag, |r, r_tag| {
+                emit_tagged(acc, last_tag, first_tag, on_first_line, r, r_tag);
+            });
+        });
+    }
+
+    fn finish(mut self) -> SectionMoments {
+        let Self {
+            first,
+            second,
+            acc,
+            last_tag,
+            first_tag,
+            on_first_line,
+        } = &mut self;
+        first.finish(|q, q_tag| {
+            second.push(q, q_tag, |r, r_tag| {
+                emit_tagged(acc, last_tag, first_tag, on_first_line, r, r_tag);
+            });
+        });
+        second.finish(|r, r_tag| emit_tagged(acc, last_tag, first_tag, on_first_line, r, r_tag));
+        if let Some(f) = acc.first {
+            if *last_tag && *first_tag {
+                on_first_line(acc.last, f);
+            }
+        }
+        let acc = std::mem::replace(&mut self.acc, MomentAccumulator::new());
+        acc.finish()
+    }
+}
+
+/// Pass a vertex of the clipped cycle to the sums, and the edge that it closes to the
+/// cut callback when both its ends lie on the first line.
+#[inline]
+fn emit_tagged(
+    acc: &mut MomentAccumulator,
+    last_tag: &mut bool,
+    first_tag: &mut bool,
+    on_first_line: &mut impl FnMut([f64; 2], [f64; 2]),
+    p: [f64; 2],
+    tag: bool,
+) {
+    match acc.first {
+        None => *first_tag = tag,
+        Some(_) => {
+            if *last_tag && tag {
+                on_first_line(acc.last, p);
+            }
+        }
+    }
+    acc.push(p);
+    *last_tag = tag;
 }
 
 /// A section polygon prepared for fast repeated clipping inside the time step.
@@ -191,12 +514,20 @@ impl PreparedPolygon {
                         terms[k] += edges[i][k];
                     }
                 }
+                let mut inner_terms = [0.0; MOMENT_TERMS];
+                for i in first_edge..end_edge - 1 {
+                    let t = edge_all_terms(polygon[i], polygon[(i + 1) % n]);
+                    for k in 0..MOMENT_TERMS {
+                        inner_terms[k] += t[k];
+                    }
+                }
                 Chunk {
                     first_edge,
                     end_edge,
                     y_range,
                     z_range,
                     terms,
+                    inner_terms,
                 }
             })
             .collect();
@@ -211,6 +542,70 @@ impl PreparedPolygon {
     #[must_use]
     pub fn vertices(&self) -> &[[f64; 2]] {
         &self.vertices
+    }
+
+    /// Area, first and second moments of the part inside both half-planes (a convex
+    /// wedge or strip).
+    ///
+    /// The polygon is passed through two Sutherland–Hodgman stages in a row, one vertex
+    /// at a time, into the Green's-theorem sums, so nothing is stored. Chunks whose box
+    /// lies inside both half-planes add their precomputed terms; chunks wholly outside
+    /// one of them are skipped but for their first and last vertices (the skipped ones
+    /// produce no output). Equal to clipping by one line and then the other, up to the
+    /// order of summation. Second moments: ∫y² dA = Σ cᵢ (yᵢ² + yᵢyᵢ₊₁ + yᵢ₊₁²)/12,
+    /// ∫yz dA = Σ cᵢ (yᵢzᵢ₊₁ + 2yᵢzᵢ + 2yᵢ₊₁zᵢ₊₁ + yᵢ₊₁zᵢ)/24, ∫z² dA likewise.
+    #[must_use]
+    pub fn clip2(&self, first: HalfPlane, second: HalfPlane) -> SectionMoments {
+        self.clip2_with_cut(first, second, |_, _| {})
+    }
+
+    /// As [`PreparedPolygon::clip2`], and `on_cut` receives every edge of the clipped
+    /// polygon that lies on the first half-plane's boundary line (start, end, in the
+    /// counter-clockwise order of the clipped polygon: the region is on the left).
+    pub fn clip2_with_cut(
+        &self,
+        first: HalfPlane,
+        second: HalfPlane,
+        on_cut: impl FnMut([f64; 2], [f64; 2]),
+    ) -> SectionMoments {
+        let n = self.vertices.len();
+        if n < 3 {
+            return SectionMoments::default();
+        }
+        let mut clip = TwoLineClip {
+            first: ClipStage::new(first, true),
+            second: ClipStage::new(second, false),
+            acc: MomentAccumulator::new(),
+            last_tag: false,
+            first_tag: false,
+            on_first_line: on_cut,
+        };
+        for chunk in &self.chunks {
+            let (e0, e1) = (chunk.first_edge, chunk.end_edge);
+            let sides = (chunk.side_of(first), chunk.side_of(second));
+            if e1 - e0 < 2 || sides.0 == BoxSide::Crossed || sides.1 == BoxSide::Crossed {
+                for &p in &self.vertices[e0..e1] {
+                    clip.push(p);
+                }
+                continue;
+            }
+            let last = self.vertices[e1 - 1];
+            clip.push(self.vertices[e0]);
+            match sides {
+                (BoxSide::Outside, _) => clip.first.jump_to(last),
+                (_, BoxSide::Outside) => {
+                    clip.first.jump_to(last);
+                    clip.second.jump_to(last);
+                }
+                _ => {
+                    clip.first.jump_to(last);
+                    clip.second.jump_to(last);
+                    clip.acc.add_path(&chunk.inner_terms, last);
+                    clip.last_tag = false;
+                }
+            }
+        }
+        clip.finish()
     }
 
     /// Integrals over the part where a·y + b·z + c ≥ 0 (as [`clip_integrals`]).
@@ -384,6 +779,156 @@ mod tests {
             max_relative = 1e-13
         );
         assert_relative_eq!(prepared.clip(0.0, 0.0, -1.0).area_m2, 0.0);
+    }
+
+    /// Sutherland–Hodgman against one half-plane, as an explicit vertex list.
+    fn clipped_polygon(poly: &[[f64; 2]], h: HalfPlane) -> Vec<[f64; 2]> {
+        let mut out = Vec::new();
+        let n = poly.len();
+        for i in 0..n {
+            let (q, p) = (poly[(i + n - 1) % n], poly[i]);
+            let (w, v) = (h.value(q), h.value(p));
+            if (w >= 0.0) != (v >= 0.0) {
+                out.push(crossing(q, w, p, v));
+            }
+            if v >= 0.0 {
+                out.push(p);
+            }
+        }
+        out
+    }
+
+    fn clip_polygon_twice(poly: &[[f64; 2]], a: HalfPlane, b: HalfPlane) -> Vec<[f64; 2]> {
+        clipped_polygon(&clipped_polygon(poly, a), b)
+    }
+
+    /// ∫y², ∫yz, ∫z² of a polygon by splitting it into triangles from the origin and
+    /// integrating each with the exact three-point rule at its edge midpoints.
+    fn second_moments(poly: &[[f64; 2]]) -> [f64; 3] {
+        let t = moments_by_triangles(poly);
+        [t[0], t[1], t[2]]
+    }
+
+    /// ∫y², ∫yz, ∫z², ∫y³, ∫y²z, ∫yz², ∫z³ of a polygon: triangles from the origin, each
+    /// integrated by the six-point Gauss rule of degree 4 (Dunavant), exact for cubics.
+    fn moments_by_triangles(poly: &[[f64; 2]]) -> [f64; 7] {
+        const A: f64 = 0.445_948_490_915_965;
+        const WA: f64 = 0.223_381_589_678_011;
+        const B: f64 = 0.091_576_213_509_771;
+        const WB: f64 = 0.109_951_743_655_322;
+        let rule = [
+            ([A, A, 1.0 - 2.0 * A], WA),
+            ([A, 1.0 - 2.0 * A, A], WA),
+            ([1.0 - 2.0 * A, A, A], WA),
+            ([B, B, 1.0 - 2.0 * B], WB),
+            ([B, 1.0 - 2.0 * B, B], WB),
+            ([1.0 - 2.0 * B, B, B], WB),
+        ];
+        let mut out = [0.0; 7];
+        let n = poly.len();
+        for i in 0..n {
+            let (p, q) = (poly[i], poly[(i + 1) % n]);
+            let area = 0.5 * (p[0] * q[1] - q[0] * p[1]);
+            for (l, w) in rule {
+                let (y, z) = (l[1] * p[0] + l[2] * q[0], l[1] * p[1] + l[2] * q[1]);
+                let f = [y * y, y * z, z * z, y * y * y, y * y * z, y * z * z, z * z * z];
+                for k in 0..7 {
+                    out[k] += area * w * f[k];
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn val_rectangle_second_moments() {
+        // Rectangle [−5, 5] × [0, 4]: ∫y² = b h (2·5)²/12·… = 10·4·100/12, ∫z² = 10·4³/3,
+        // ∫yz = 0.
+        let p = PreparedPolygon::new(&rectangle(5.0, 10.0));
+        let below = HalfPlane::new(0.0, -1.0, 4.0);
+        let m = p.clip2(below, HalfPlane::new(0.0, 0.0, 1.0));
+        assert_relative_eq!(m.yy_m4, 10.0 * 4.0 * 100.0 / 12.0, max_relative = 1e-12);
+        assert_relative_eq!(m.zz_m4, 10.0 * 64.0 / 3.0, max_relative = 1e-12);
+        assert!(m.yz_m4.abs() < 1e-12);
+        assert_relative_eq!(m.first.area_m2, 40.0, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn inv_two_line_clip_equals_clipping_twice() {
+        // The streaming two-stage clip (with its chunk shortcuts) against clipping the
+        // polygon explicitly by the first line and integrating the result clipped by the
+        // second, for random line pairs through the wavy non-convex section.
+        let mut poly: Vec<[f64; 2]> = (0..30)
+            .map(|i| {
+                let z = f64::from(i) * 0.5;
+                [6.0 + 1.5 * (z * 1.3).sin(), z]
+            })
+            .collect();
+        let port: Vec<[f64; 2]> = poly.iter().rev().map(|p| [-p[0], p[1]]).collect();
+        poly.extend(port);
+        let prepared = PreparedPolygon::new(&poly);
+        let mut seed = 987_654_321u64;
+        let mut uniform = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let scale = polygon_integrals(&poly).area_m2 * 20.0;
+        let mut line = |u: &mut dyn FnMut() -> f64| {
+            let angle = (u() - 0.5) * 2.0 * std::f64::consts::PI;
+            let (sa, ca) = angle.sin_cos();
+            HalfPlane::new(sa, -ca, u() * 24.0 - 12.0)
+        };
+        let mut cut_both = 0;
+        for _ in 0..4000 {
+            let (l1, l2) = (line(&mut uniform), line(&mut uniform));
+            let once = clipped_polygon(&poly, l1);
+            let direct = clip_integrals(&once, l2.a, l2.b, l2.c);
+            let moments = prepared.clip2(l1, l2);
+            let fast = moments.first;
+            let by_triangles = moments_by_triangles(&clip_polygon_twice(&poly, l1, l2));
+            let green = [
+                moments.yy_m4,
+                moments.yz_m4,
+                moments.zz_m4,
+                moments.third_m5[0],
+                moments.third_m5[1],
+                moments.third_m5[2],
+                moments.third_m5[3],
+            ];
+            for (x, y) in by_triangles.iter().zip(green) {
+                assert!((x - y).abs() < 1e-9 * scale * 1e3, "{x} {y}");
+            }
+            if direct.area_m2 > 0.0 && direct.area_m2 < polygon_integrals(&poly).area_m2 {
+                cut_both += 1;
+            }
+            for (x, y) in [
+                (direct.area_m2, fast.area_m2),
+                (direct.moment_y_m3, fast.moment_y_m3),
+                (direct.moment_z_m3, fast.moment_z_m3),
+            ] {
+                assert!((x - y).abs() < 1e-11 * scale, "{direct:?} {fast:?} {l1:?} {l2:?}");
+            }
+        }
+        assert!(cut_both > 1000, "the random lines must cut the polygon: {cut_both}");
+        // With a second half-plane that holds everywhere, the one-line clip.
+        let everywhere = HalfPlane::new(0.0, 0.0, 1.0);
+        let l = HalfPlane::new(0.3, -1.0, 5.0);
+        let one = prepared.clip(l.a, l.b, l.c);
+        let two = prepared.clip2(l, everywhere).first;
+        assert_relative_eq!(one.area_m2, two.area_m2, max_relative = 1e-13);
+        assert_relative_eq!(one.moment_z_m3, two.moment_z_m3, max_relative = 1e-13);
+        // A strip between two parallel lines: the difference of two one-line clips.
+        let (lo, hi) = (HalfPlane::new(0.0, 1.0, -3.0), HalfPlane::new(0.0, -1.0, 7.0));
+        let strip = prepared.clip2(lo, hi).first;
+        let below_hi = prepared.clip(hi.a, hi.b, hi.c);
+        let below_lo = prepared.clip(-lo.a, -lo.b, -lo.c);
+        assert_relative_eq!(
+            strip.area_m2,
+            below_hi.area_m2 - below_lo.area_m2,
+            max_relative = 1e-12
+        );
     }
 
     #[test]

@@ -135,7 +135,7 @@ pub fn wetted_surface(hull: &Hull, pos: &FloatingPosition) -> WettedSurface {
 
 /// Normalised girth s ∈ [0, 1] at each vertex of a (z, y) polyline. A polyline of zero
 /// length (all points equal) gets s = k/(n − 1).
-fn girth_params(polyline: &[[f64; 2]]) -> Vec<f64> {
+pub(crate) fn girth_params(polyline: &[[f64; 2]]) -> Vec<f64> {
     let n = polyline.len();
     let mut u = Vec::with_capacity(n);
     let mut acc = 0.0;
@@ -155,7 +155,7 @@ fn girth_params(polyline: &[[f64; 2]]) -> Vec<f64> {
 }
 
 /// Sorted union of two sorted parameter lists, dropping duplicates closer than 1e-12.
-fn merge_params(a: &[f64], b: &[f64], out: &mut Vec<f64>) {
+pub(crate) fn merge_params(a: &[f64], b: &[f64], out: &mut Vec<f64>) {
     out.clear();
     let (mut i, mut j) = (0, 0);
     while i < a.len() || j < b.len() {
@@ -185,19 +185,19 @@ fn merge_params(a: &[f64], b: &[f64], out: &mut Vec<f64>) {
 }
 
 /// Walks a polyline in increasing s.
-struct Cursor<'a> {
+pub(crate) struct Cursor<'a> {
     pts: &'a [[f64; 2]],
     u: &'a [f64],
     j: usize,
 }
 
 impl<'a> Cursor<'a> {
-    fn new(pts: &'a [[f64; 2]], u: &'a [f64]) -> Self {
+    pub(crate) fn new(pts: &'a [[f64; 2]], u: &'a [f64]) -> Self {
         Self { pts, u, j: 0 }
     }
 
     /// The point at parameter `s` (non-decreasing between calls).
-    fn at(&mut self, s: f64) -> [f64; 2] {
+    pub(crate) fn at(&mut self, s: f64) -> [f64; 2] {
         let n = self.pts.len();
         if n < 2 {
             return self.pts.first().copied().unwrap_or([0.0; 2]);

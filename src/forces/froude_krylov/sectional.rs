@@ -1,0 +1,1045 @@
+//! The fast path: per station, the section clipped by the zero line of a local pressure
+//! field fitted to the incident wave, plus a linear correction tabulated per run.
+//!
+//! ## The local pressure field
+//! Station s is the hull section in the body plane x = x_s, with the reference point
+//! r_s = (x_s, 0, z_s) on its centreline at its calm-water waterline (body axes). At its
+//! current along-wave coordinate ξ_s the component phases are θ_sj = ω_j t − k_j ξ_s + ε_j.
+//! With w = h·(r − r_s) the in-plane along-wave offset of a section point (h the wave
+//! direction in body axes) and Z its depth, the pressure head of [`super`] is replaced by
+//!
+//! - Z < 0: p/ρg = Z + ζ + σ w (the hydrostatic extension of a line surface),
+//! - Z ≥ 0: p/ρg = (1 − η) Z + ζ + σ w + ½ c₂ Z² − τ Z w,
+//!
+//! continuous at Z = 0. Each parameter is a sum over the components of a_j cos θ_sj or
+//! a_j sin θ_sj times a factor fixed per run, station and component:
+//!
+//! - across the section, the line through the true elevations at the two sides y = ±b
+//!   (b the calm-water waterline half breadth; the waterline meets the hull there, where
+//!   the non-linearity lives): ζ = Σ a cos u cos θ, σ = Σ a k sinc u sin θ, with
+//!   u = k b |sin μ|;
+//! - in depth, the least-squares fits of e^{−kZ} over the calm-water draught D that are
+//!   exact at the surface: 1 − κ₁Z + ½κ₂Z² for the elevation term (η = Σ κ₁ a cos u cos θ,
+//!   c₂ = Σ κ₂ a cos u cos θ) and 1 − κZ for the slope term (τ = Σ κ a k sinc u sin θ);
+//! - along the ship, the average of the wave over the station's strip of the trapezoidal
+//!   rule, sinc(k_x w_s/2) with k_x = k cos θ₀ |cos μ|: stations 5 m apart cannot resolve
+//!   shorter waves, whose forces cancel along the hull;
+//! - the x-derivatives of ζ, σ, η, c₂ and τ (the phases vary with x_s), so that the
+//!   field is a consistent 3-D field between stations.
+//!
+//! That is ten sums per station, one `sin_cos` per component for all of them.
+//!
+//! ## The force of a station
+//! The wet region is the section polygon clipped by the zero line of the linear part of
+//! each piece and by Z = 0 ([`PreparedPolygon::clip2`]): above the mean level the local
+//! incident surface, below it the trough line with its depth decay. With Gauss's
+//! theorem, −∮ p n dl = −∫_A ∇p dA + ∫_cut p n dl; ∇p is affine in the section, so the
+//! integral needs the area and the first, second and third moments of the two pieces,
+//! and the cut term, where only the quadratic part ½c₂Z² − τZw is not zero, is a line
+//! integral along the trough line (Simpson, exact). Moments are r × ∇p over the same
+//! areas. Per unit length this gives all six components about the CG (surge from the
+//! x-gradient: −∫ ∂p/∂x dV and its levers); the ship sums the stations with the
+//! trapezoidal weights. In calm water it is [`HydrostaticForce`](crate::forces::hydrostatic::HydrostaticForce)
+//! to round-off.
+//!
+//! ## The linear correction
+//! The field is exact at first order near the surface and its clipping keeps the
+//! hydrostatics non-linear (heel, deck edge, waterplane in crest and trough), but its
+//! decay and its transverse shape are fitted. The exact linear Froude–Krylov force of
+//! the calm-water section is added, and the model's own first-order part taken away:
+//!
+//! F_s = f_s(state, waves) + Σ_j Re[a_j e^{iθ_sj} E_sj(μ)] − J_s · (field parameters at rest).
+//!
+//! - E_sj(μ): the exact linear force of the calm-water wetted section per unit complex
+//!   amplitude at the reference point: −ρg ∮ e^{−kz − iksy} (n_y, n_z, n_K) dl for sway,
+//!   heave and roll (s = sin μ, z down from the waterline), the surge force
+//!   ikρg cos μ ∫_A e^{−kz − iksy} dA and its levers in pitch and yaw (exact integrals of
+//!   the exponential along each straight contour segment; the area integrals by Gauss's
+//!   theorem with fields vanishing on the waterline), times the strip average. It
+//!   depends on μ only through sin μ (times cos μ for surge and its levers): tabulated
+//!   per run, station and component on 33 points of |sin μ| ∈ [0, 1], interpolated
+//!   linearly, the sign of sin μ by the port–starboard symmetry; μ = β − ψ.
+//! - J_s: the model's first-order response at the calm-water position, by central
+//!   differences of f_s in each of the fourteen field parameters (per ship); it is
+//!   linear in the sums, so taking it away costs nothing per component.
+//!
+//! At small wave height and small motion F_s is the exact linear Froude–Krylov force of
+//! the strip (`tests/froude_krylov.rs`, linear check); at large motion the hydrostatics
+//! and the near-surface pressure stay non-linear, and the depth decay follows the
+//! section through the curvature terms.
+//!
+//! ## Assumptions and limits
+//! - What is linear: the deviation of the pressure from the fitted field, taken on the
+//!   calm-water section, and the cubic and higher terms of the depth fit.
+//! - One line per section across the beam: a wave shorter than the beam meets the hull
+//!   sides where the line passes through its elevation, but in between the line cannot
+//!   follow it. Where a wide, flat, shallow bottom lies near the surface (the RoPax's
+//!   buttocks near the transom) in beam seas this matters: there the pitch moment
+//!   differs from the panel path by 10–18 % of its spread and the roll moment by about
+//!   5 % (`docs/froude_krylov.md`); in stern-quartering, following and head seas all
+//!   components stay within 3 %.
+//! - Along x, the trapezoidal rule on the given stations with each wave averaged over
+//!   the station's strip; the surge force, a small difference of the end pressures, keeps
+//!   the largest error (about 8 % of its spread in the seed's sea).
+//!
+//! ## Cost
+//! Per evaluation, per station and component: one `sin_cos`, the ten field sums at two
+//! heading nodes and the correction at two nodes (44 multiply-adds against f32 tables).
+//! Per station: two two-line clips with moments up to the third. No allocation, no
+//! dispatch. Per run: the tables (stations × components × 33 × 88 bytes: 23 MB for the
+//! RoPax with 150 components) and their integrals.
+//!
+//! ## References
+//! - N. Salvesen, E. O. Tuck, O. Faltinsen, "Ship motions and sea loads", Trans. SNAME
+//!   78 (1970), eqs. 20–23 (the strip Froude–Krylov force).
+//! - J. Matusiak, "On the modelling of irregular waves in the non-linear ship dynamics
+//!   method Laidyn", 18th Int. Conf. on Hydrodynamics in Ship Design, Safety and
+//!   Operation (HydroNav), Gdańsk 2010 (the sectional non-linear Froude–Krylov forces).
+
+use nalgebra::Vector3;
+use rustfft::num_complex::Complex64;
+
+use super::{Placement, PreparedWaves, WaveForce, WettedHull};
+use crate::error::WaveForceError;
+use crate::forces::Force6;
+use crate::hull::section::{HalfPlane, PreparedPolygon};
+use crate::state::State;
+use crate::waves::realisation::WaveComponents;
+
+/// Points of the |sin μ| table, uniform on [0, 1]: spacing 1/32.
+pub const HEADING_NODES: usize = 33;
+
+/// A straight segment of a calm-water wetted contour (starboard half), section
+/// coordinates y (starboard) and z down from the waterline.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Segment {
+    start_m: [f64; 2],
+    end_m: [f64; 2],
+    /// Unit normal out of the hull, (n_y, n_z).
+    normal: [f64; 2],
+    length_m: f64,
+}
+
+/// Number of parameters of a station's local pressure field.
+const FIELD_PARAMETERS: usize = 14;
+
+/// Number of wave sums per station (module docs).
+const SUMS: usize = 10;
+
+/// Whether each sum takes the cosine (false) or the sine (true) of the phase.
+const SUM_USES_SINE: [bool; SUMS] = [
+    false, true, false, false, true, true, false, true, true, false,
+];
+
+/// The local pressure field of one station (module docs): with w = h·(r − r_s) the
+/// in-plane along-wave offset, above the mean level p/ρg = Z + ζ + σw, below it
+/// p/ρg = (1 − η)Z + ζ + σw + ½c₂Z² − τZw, and the derivatives of ζ, σ, η along x.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct LocalField {
+    /// Elevation ζ at the reference point, m.
+    zeta_m: f64,
+    /// Decay η of the dynamic head with depth at the mean level (dimensionless).
+    eta: f64,
+    /// Slope vector σ (h_y, h_z) in the section plane (dimensionless).
+    slope: [f64; 2],
+    /// ∂ζ/∂x (dimensionless).
+    dzeta_dx: f64,
+    /// ∂σ/∂x (h_y, h_z), 1/m.
+    dslope_dx: [f64; 2],
+    /// ∂η/∂x, 1/m.
+    deta_dx: f64,
+    /// Curvature c₂ of the dynamic head in depth, 1/m.
+    curvature_per_m: f64,
+    /// Decay of the slope with depth, τ (h_y, h_z), 1/m.
+    slope_decay_per_m: [f64; 2],
+    /// ∂c₂/∂x, 1/m².
+    dcurvature_dx: f64,
+    /// ∂τ/∂x (h_y, h_z), 1/m².
+    dslope_decay_dx: [f64; 2],
+}
+
+impl LocalField {
+    fn to_array(self) -> [f64; FIELD_PARAMETERS] {
+        [
+            self.zeta_m,
+            self.eta,
+            self.slope[0],
+            self.slope[1],
+            self.dzeta_dx,
+            self.dslope_dx[0],
+            self.dslope_dx[1],
+            self.deta_dx,
+            self.curvature_per_m,
+            self.slope_decay_per_m[0],
+            self.slope_decay_per_m[1],
+            self.dcurvature_dx,
+            self.dslope_decay_dx[0],
+            self.dslope_decay_dx[1],
+        ]
+    }
+
+    fn from_array(v: [f64; FIELD_PARAMETERS]) -> Self {
+        Self {
+            zeta_m: v[0],
+            eta: v[1],
+            slope: [v[2], v[3]],
+            dzeta_dx: v[4],
+            dslope_dx: [v[5], v[6]],
+            deta_dx: v[7],
+            curvature_per_m: v[8],
+            slope_decay_per_m: [v[9], v[10]],
+            dcurvature_dx: v[11],
+            dslope_decay_dx: [v[12], v[13]],
+        }
+    }
+
+    /// From the wave sums of a station (module docs) and the wave direction `h`:
+    /// ζ = S₀, σ = S₁, η = S₂, c₂ = S₃, τ = S₄, ∂ζ/∂x = h_x S₅, ∂σ/∂x = −h_x S₆,
+    /// ∂η/∂x = h_x S₇, ∂c₂/∂x = h_x S₈, ∂τ/∂x = −h_x S₉.
+    fn from_sums(sums: &[f64; SUMS], h: [f64; 3]) -> Self {
+        let (sigma, dsigma, tau) = (sums[1], -h[0] * sums[6], sums[4]);
+        let dtau = -h[0] * sums[9];
+        Self {
+            zeta_m: sums[0],
+            eta: sums[2],
+            slope: [sigma * h[1], sigma * h[2]],
+            dzeta_dx: h[0] * sums[5],
+            dslope_dx: [dsigma * h[1], dsigma * h[2]],
+            deta_dx: h[0] * sums[7],
+            curvature_per_m: sums[3],
+            slope_decay_per_m: [tau * h[1], tau * h[2]],
+            dcurvature_dx: h[0] * sums[8],
+            dslope_decay_dx: [dtau * h[1], dtau * h[2]],
+        }
+    }
+}
+
+/// One station prepared for the sectional path.
+#[derive(Clone, Debug)]
+struct Station {
+    /// Body x, m.
+    x_m: f64,
+    /// Trapezoidal weight, m.
+    weight_m: f64,
+    polygon: PreparedPolygon,
+    /// Body z of the reference point (the calm-water waterline at the centreline), m.
+    z_ref_m: f64,
+    /// The calm-water wetted contour, empty when the station is dry at rest.
+    contour: Vec<Segment>,
+    /// ∂f/∂(field parameter) at rest, per unit length, 6 DOF.
+    jacobian: [[f64; 6]; FIELD_PARAMETERS],
+    /// Half breadth over which the surface is fitted by a line, m: the calm-water
+    /// waterline's, or the largest half breadth of a station dry at rest.
+    fit_half_breadth_m: f64,
+    /// Depth over which the decay e^{−kZ} is fitted by 1 − κZ, m: the calm-water
+    /// draught (at least a tenth of the deepest station's).
+    fit_depth_m: f64,
+}
+
+/// The sectional (default) path of gravity, buoyancy and Froude–Krylov force.
+#[derive(Clone, Debug)]
+pub struct SectionalFroudeKrylov {
+    hull: WettedHull,
+    stations: Vec<Station>,
+    /// Indices of the stations wet at rest (those with a table), in order.
+    wet: Vec<usize>,
+    /// The wave direction in body axes at the calm-water trim is
+    /// (cos θ₀ cos μ, sin μ, sin θ₀ cos μ): (cos θ₀, sin θ₀).
+    trim_cos_sin: (f64, f64),
+}
+
+impl SectionalFroudeKrylov {
+    /// Prepare the stations of `hull`: body coordinates, reference points at the
+    /// calm-water waterline, calm-water contours and the model's linear response.
+    #[must_use]
+    pub fn new(hull: &WettedHull) -> Self {
+        let (z_eq, pitch_eq) = hull.equilibrium();
+        let mut stations: Vec<Station> = hull
+            .hull()
+            .sections
+            .iter()
+            .map(|s| {
+                let x_m = s.x_ap_m - hull.lcg_m();
+                // Calm water at rest: Z = Z_G − sin θ₀ x + cos θ₀ z = 0 on the centreline.
+                let z_ref_m = (pitch_eq.sin() * x_m - z_eq) / pitch_eq.cos();
+                let z_wl_bl = hull.kg_m() - z_ref_m;
+                let contour = calm_contour(&s.half_breadths, z_wl_bl);
+                let widest = s.half_breadths.iter().map(|p| p[1]).fold(0.0, f64::max);
+                let fit_half_breadth_m = contour
+                    .last()
+                    .map_or(widest, |seg| seg.end_m[0].max(seg.start_m[0]));
+                let keel_depth = s.half_breadths.first().map_or(0.0, |p| z_wl_bl - p[0]);
+                Station {
+                    x_m,
+                    weight_m: s.weight_m,
+                    polygon: PreparedPolygon::new(&s.polygon),
+                    z_ref_m,
+                    contour,
+                    jacobian: [[0.0; 6]; FIELD_PARAMETERS],
+                    fit_half_breadth_m,
+                    fit_depth_m: keel_depth,
+                }
+            })
+            .collect();
+        let deepest = stations.iter().map(|st| st.fit_depth_m).fold(0.0, f64::max);
+        for st in &mut stations {
+            st.fit_depth_m = st.fit_depth_m.max(0.1 * deepest).max(1e-3);
+        }
+        let mut model = Self {
+            hull: hull.clone(),
+            stations: Vec::new(),
+            wet: Vec::new(),
+            trim_cos_sin: (pitch_eq.cos(), pitch_eq.sin()),
+        };
+        let place = Placement {
+            xi_g_m: 0.0,
+            z_g_m: z_eq,
+            along_wave_body: Vector3::x(),
+            down_body: crate::frames::down_in_body(0.0, pitch_eq),
+        };
+        for st in &mut stations {
+            st.jacobian = model.jacobian(st, &place);
+        }
+        model.wet = (0..stations.len())
+            .filter(|&i| !stations[i].contour.is_empty())
+            .collect();
+        model.stations = stations;
+        model
+    }
+
+    /// Number of stations, and of those wet at rest.
+    #[must_use]
+    pub fn station_counts(&self) -> (usize, usize) {
+        (self.stations.len(), self.wet.len())
+    }
+
+    /// The model force of one station per unit length (6 DOF, body axes about the CG)
+    /// in the local field `field` (module docs).
+    fn section_force(&self, st: &Station, place: &Placement, field: &LocalField) -> [f64; 6] {
+        let d = place.down_body;
+        let kg = self.hull.kg_m();
+        let z_s = st.z_ref_m;
+        let [sy, sz] = field.slope;
+        // Section coordinates (y, z_bl), body z = KG − z_bl:
+        // Z = c_z + d_y y − d_z z_bl; σw = s_y y − s_z z_bl + s_z (KG − z_s).
+        let z_c = place.z_g_m + d.x * st.x_m;
+        let c_z = z_c + d.z * kg;
+        let depth = HalfPlane::new(d.y, -d.z, c_z);
+        let c_wave = field.zeta_m + sz * (kg - z_s);
+        let upper = HalfPlane::new(d.y + sy, -d.z - sz, c_z + c_wave);
+        let scale = 1.0 - field.eta;
+        let lower = HalfPlane::new(scale * d.y + sy, -scale * d.z - sz, scale * c_z + c_wave);
+        let [ty, tz] = field.slope_decay_per_m;
+        let c2 = field.curvature_per_m;
+        // Body point of a section point, its depth Z and τw.
+        let body = |p: [f64; 2]| Vector3::new(st.x_m, p[0], kg - p[1]);
+        let depth_at = |r: &Vector3<f64>| z_c + d.y * r.y + d.z * r.z;
+        // The quadratic part of the lower field, ½c₂Z² − Z τw, is not zero on the cut
+        // line of the linear part: its line integral (Simpson, exact for quadratics).
+        let mut cut_n = Vector3::zeros();
+        let mut cut_rn = Vector3::zeros();
+        let quadratic = |r: &Vector3<f64>| {
+            let z = depth_at(r);
+            0.5 * c2 * z * z - z * (ty * r.y + tz * (r.z - z_s))
+        };
+        // The cut is the surface P_lin = 0 of the linear part of the lower field; per
+        // unit length of the ship its outward normal times area is
+        // −∇P_lin/|∇⊥P_lin| dl, in-plane the edge normal and along x −∂ₓP_lin/|∇⊥P_lin|.
+        let scale_cut = 1.0 - field.eta;
+        let grad_in_plane = (scale_cut * d.y + sy).hypot(scale_cut * d.z + sz);
+        let [dsy_c, dsz_c] = field.dslope_dx;
+        let dx_linear = |r: &Vector3<f64>| {
+            scale_cut * d.x + field.dzeta_dx + dsy_c * r.y + dsz_c * (r.z - z_s)
+                - field.deta_dx * depth_at(r)
+        };
+        let on_cut = |p: [f64; 2], q: [f64; 2]| {
+            let (rp, rq) = (body(p), body(q));
+            let rm = (rp + rq) * 0.5;
+            // Outward normal (region on the left of p → q): (t_z, −t_y) in (y, z_bl),
+            // body z reversed; times the length.
+            let (ty_, tz_) = (q[0] - p[0], q[1] - p[1]);
+            let length = ty_.hypot(tz_);
+            let n_len = Vector3::new(0.0, tz_, ty_);
+            let weights = [1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0];
+            for (r, w) in [rp, rm, rq].iter().zip(weights) {
+                let f = quadratic(r);
+                let n_x = if grad_in_plane > 0.0 {
+                    -dx_linear(r) / grad_in_plane * length
+                } else {
+                    0.0
+                };
+                let n = n_len + Vector3::x() * n_x;
+                cut_n += n * (w * f);
+                cut_rn += (r * (w * f)).cross(&n);
+            }
+        };
+        let below = st.polygon.clip2_with_cut(lower, depth, on_cut);
+        let above = st.polygon.clip2(upper, depth.opposite());
+        let mut sum_f = -cut_n;
+        let mut sum_m = -cut_rn;
+        for (region, is_below) in [(above, false), (below, true)] {
+            let a = region.first.area_m2;
+            if a == 0.0 {
+                continue;
+            }
+            // Body moments: S_y, S_z = ∫ z dA, I_yy, I_yz, I_zz.
+            let s_y = region.first.moment_y_m3;
+            let s_z = kg * a - region.first.moment_z_m3;
+            let i_yy = region.yy_m4;
+            let i_yz = kg * s_y - region.yz_m4;
+            let i_zz = kg * kg * a - 2.0 * kg * region.first.moment_z_m3 + region.zz_m4;
+            // ∇p/ρg = g₀ + G_y y + G_z z (module docs); above the mean level the decay
+            // terms vanish.
+            let (eta, c2, t, deta) = if is_below {
+                (field.eta, c2, [ty, tz], field.deta_dx)
+            } else {
+                (0.0, 0.0, [0.0, 0.0], 0.0)
+            };
+            let t_vec = Vector3::new(0.0, t[0], t[1]);
+            let [dsy, dsz] = field.dslope_dx;
+            let a0 = 1.0 - eta + c2 * z_c + t[1] * z_s;
+            let (a_y, a_z) = (c2 * d.y - t[0], c2 * d.z - t[1]);
+            let b0 = field.dzeta_dx - dsz * z_s - deta * z_c;
+            let (b_y, b_z) = (dsy - deta * d.y, dsz - deta * d.z);
+            let g0 = d * a0 + Vector3::new(b0, sy, sz) - t_vec * z_c;
+            let g_y = d * a_y - t_vec * d.y + Vector3::x() * b_y;
+            let g_z = d * a_z - t_vec * d.z + Vector3::x() * b_z;
+            let v1 = g0 * a + g_y * s_y + g_z * s_z;
+            let v2 = g0 * s_y + g_y * i_yy + g_z * i_yz;
+            let v3 = g0 * s_z + g_y * i_yz + g_z * i_zz;
+            sum_f += v1;
+            sum_m += Vector3::new(0.0, -v1.z, v1.y) * st.x_m
+                + Vector3::new(v2.z, 0.0, -v2.x)
+                + Vector3::new(-v3.y, v3.x, 0.0);
+            if is_below {
+                // ∂/∂x of ½c₂Z² − τZw: ½c₂' Z² − Z (τ'w), quadratic in (y, z), with
+                // Z = z_c + d_y y + d_z z and τ'w = e_y y + e_z z − e_z z_s.
+                let c2x = field.dcurvature_dx;
+                let [e_y, e_z] = field.dslope_decay_dx;
+                let e_0 = -e_z * z_s;
+                // Coefficients of 1, y, z, y², yz, z².
+                let q = [
+                    0.5 * c2x * z_c * z_c - z_c * e_0,
+                    c2x * z_c * d.y - (z_c * e_y + d.y * e_0),
+                    c2x * z_c * d.z - (z_c * e_z + d.z * e_0),
+                    0.5 * c2x * d.y * d.y - d.y * e_y,
+                    c2x * d.y * d.z - (d.y * e_z + d.z * e_y),
+                    0.5 * c2x * d.z * d.z - d.z * e_z,
+                ];
+                let [yyy, yyz, yzz, zzz] = body_third_moments(&region, kg);
+                let plain = [a, s_y, s_z, i_yy, i_yz, i_zz];
+                let times_y = [s_y, i_yy, i_yz, yyy, yyz, yzz];
+                let times_z = [s_z, i_yz, i_zz, yyz, yzz, zzz];
+                let dot = |m: &[f64; 6]| q.iter().zip(m).map(|(c, v)| c * v).sum::<f64>();
+                let (fx, my, mz) = (dot(&plain), dot(&times_z), -dot(&times_y));
+                sum_f.x += fx;
+                sum_m.y += my;
+                sum_m.z += mz;
+            }
+        }
+        let rho_g = self.hull.rho_g_n_m3();
+        [sum_f.x, sum_f.y, sum_f.z, sum_m.x, sum_m.y, sum_m.z].map(|v| -rho_g * v)
+    }
+
+    /// The first-order response of the station's model force at rest, by central
+    /// differences in each field parameter (the force is piecewise polynomial in them;
+    /// the steps leave errors far below 1e-6 of the result).
+    fn jacobian(&self, st: &Station, place: &Placement) -> [[f64; 6]; FIELD_PARAMETERS] {
+        // Steps: 0.1 mm of elevation; 1e-6 of decay and slope; 1e-8 /m of the rest.
+        let steps = [
+            1e-4, 1e-6, 1e-6, 1e-6, 1e-6, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8,
+            1e-8,
+        ];
+        std::array::from_fn(|p| {
+            let at = |sign: f64| {
+                let mut v = [0.0; FIELD_PARAMETERS];
+                v[p] = sign * steps[p];
+                self.section_force(st, place, &LocalField::from_array(v))
+            };
+            let (plus, minus) = (at(1.0), at(-1.0));
+            std::array::from_fn(|m| (plus[m] - minus[m]) / (2.0 * steps[p]))
+        })
+    }
+
+    /// The mean of e^{−i k_x x} over the station's strip of the trapezoidal rule, taken
+    /// as centred on the station: sinc(k_x w/2), with k_x = k cos θ₀ |cos μ| the
+    /// wavenumber along the ship at the calm-water trim for |sin μ| = `sin_mu_abs` (module
+    /// docs). 1 for waves long against the strip, → 0 for those the stations cannot
+    /// resolve.
+    fn strip_average(&self, st: &Station, k_per_m: f64, sin_mu_abs: f64) -> f64 {
+        let cos_mu = (1.0 - sin_mu_abs * sin_mu_abs).max(0.0).sqrt();
+        let u = 0.5 * k_per_m * self.trim_cos_sin.0 * cos_mu * st.weight_m;
+        if u.abs() < 1e-4 {
+            1.0 - u * u / 6.0
+        } else {
+            u.sin() / u
+        }
+    }
+
+    /// The per-run form of a realisation: the validated components, the local-field
+    /// amplitudes of every component at every station, and the table of exact linear
+    /// section forces (module docs).
+    ///
+    /// # Errors
+    /// As [`PreparedWaves::new`].
+    pub fn prepare(&self, waves: &WaveComponents) -> Result<SectionalWaves, WaveForceError> {
+        let waves = PreparedWaves::new(waves)?;
+        let n = waves.len();
+        let rho_g = self.hull.rho_g_n_m3();
+        let mut table = vec![[0.0f32; 12]; self.wet.len() * HEADING_NODES * n];
+        for (w, &si) in self.wet.iter().enumerate() {
+            let st = &self.stations[si];
+            for node in 0..HEADING_NODES {
+                let s = node as f64 / (HEADING_NODES - 1) as f64;
+                let row = (w * HEADING_NODES + node) * n;
+                for j in 0..n {
+                    let k = waves.wavenumber_per_m()[j];
+                    let e = exact_section_force(&st.contour, k, s, st.z_ref_m, rho_g);
+                    let a = waves.amplitude_m()[j] * self.strip_average(st, k, s);
+                    let entry = &mut table[row + j];
+                    for (m, v) in e.iter().enumerate() {
+                        entry[2 * m] = (a * v.re) as f32;
+                        entry[2 * m + 1] = (a * v.im) as f32;
+                    }
+                }
+            }
+        }
+        // The local field of each component over each station (module docs), with
+        // u = k b |sin μ|, the line factors M(u), S(u) and the depth fits κ₁, κ₂ (and
+        // κ of the linear fit for the slope decay).
+        let mut fits = vec![[0.0f32; SUMS]; self.stations.len() * HEADING_NODES * n];
+        for (si, st) in self.stations.iter().enumerate() {
+            for node in 0..HEADING_NODES {
+                let s = node as f64 / (HEADING_NODES - 1) as f64;
+                let row = (si * HEADING_NODES + node) * n;
+                for j in 0..n {
+                    let k = waves.wavenumber_per_m()[j];
+                    let a = waves.amplitude_m()[j] * self.strip_average(st, k, s);
+                    let (mean, slope) = side_line_factors(k * st.fit_half_breadth_m * s);
+                    let (k1, k2) = quadratic_decay_fit(k, st.fit_depth_m);
+                    let kappa = decay_fit_rate_per_m(k, st.fit_depth_m);
+                    fits[row + j] = [
+                        a * mean,
+                        a * k * slope,
+                        a * k1 * mean,
+                        a * k2 * mean,
+                        a * kappa * k * slope,
+                        a * k * mean,
+                        a * k * k * slope,
+                        a * k1 * k * mean,
+                        a * k2 * k * mean,
+                        a * kappa * k * k * slope,
+                    ]
+                    .map(|v| v as f32);
+                }
+            }
+        }
+        Ok(SectionalWaves { waves, fits, table })
+    }
+
+    /// Gravity + buoyancy + Froude–Krylov force, body axes, about the CG.
+    #[must_use]
+    pub fn force_in(&self, state: &State, run: &SectionalWaves, t_s: f64) -> Force6 {
+        let waves = &run.waves;
+        let n = waves.len();
+        let (omega, k, phase) = (
+            waves.omega_rad_s(),
+            waves.wavenumber_per_m(),
+            waves.phase_rad(),
+        );
+        let place = Placement::new(state, waves);
+        let h = place.along_wave_body;
+        let h_now = [h.x, h.y, h.z];
+        // Relative heading μ = β − ψ and the wave direction at the calm-water attitude.
+        let beta = waves.sin_beta().atan2(waves.cos_beta());
+        let (sin_mu, cos_mu) = (beta - state.eta[5]).sin_cos();
+        let (cos_trim, sin_trim) = self.trim_cos_sin;
+        let h_rest = [cos_trim * cos_mu, sin_mu, sin_trim * cos_mu];
+        // Table interpolation in |sin μ| and the parity of each mode under sin μ → −sin μ.
+        let pos = sin_mu.abs().min(1.0) * (HEADING_NODES - 1) as f64;
+        let node = (pos.floor() as usize).min(HEADING_NODES - 2);
+        let frac = pos - node as f64;
+        let lerp = |lo: f64, hi: f64| (1.0 - frac) * lo + frac * hi;
+        let odd = if sin_mu < 0.0 { -1.0 } else { 1.0 };
+        let parity = [1.0, odd, 1.0, odd, 1.0, odd];
+
+        let mut total = [0.0f64; 6];
+        let mut wet_index = 0;
+        for (si, st) in self.stations.iter().enumerate() {
+            let (xi, _) = place.earth_xi_z(&Vector3::new(st.x_m, 0.0, st.z_ref_m));
+            let fit_base = (si * HEADING_NODES + node) * n;
+            let (fit0, fit1) = (
+                &run.fits[fit_base..fit_base + n],
+                &run.fits[fit_base + n..fit_base + 2 * n],
+            );
+            // The field sums at the two heading nodes.
+            let mut s0 = [0.0f64; SUMS];
+            let mut s1 = [0.0f64; SUMS];
+            let has_table = self.wet.get(wet_index) == Some(&si);
+            let mut exact = [0.0f64; 6];
+            let mut add_fits = |j: usize, sn: f64, cs: f64| {
+                let (f0, f1) = (&fit0[j], &fit1[j]);
+                for m in 0..SUMS {
+                    let trig = if SUM_USES_SINE[m] { sn } else { cs };
+                    s0[m] += trig * f64::from(f0[m]);
+                    s1[m] += trig * f64::from(f1[m]);
+                }
+            };
+            if has_table {
+                let base = (wet_index * HEADING_NODES + node) * n;
+                let (row0, row1) = (
+                    &run.table[base..base + n],
+                    &run.table[base + n..base + 2 * n],
+                );
+                let mut acc0 = [0.0f64; 6];
+                let mut acc1 = [0.0f64; 6];
+                for j in 0..n {
+                    let theta = omega[j] * t_s - k[j] * xi + phase[j];
+                    let (sn, cs) = theta.sin_cos();
+                    add_fits(j, sn, cs);
+                    let (t0, t1) = (&row0[j], &row1[j]);
+                    for m in 0..6 {
+                        acc0[m] += cs * f64::from(t0[2 * m]) - sn * f64::from(t0[2 * m + 1]);
+                        acc1[m] += cs * f64::from(t1[2 * m]) - sn * f64::from(t1[2 * m + 1]);
+                    }
+                }
+                for m in 0..6 {
+                    exact[m] = parity[m] * lerp(acc0[m], acc1[m]);
+                }
+                wet_index += 1;
+            } else {
+                for j in 0..n {
+                    let theta = omega[j] * t_s - k[j] * xi + phase[j];
+                    let (sn, cs) = theta.sin_cos();
+                    add_fits(j, sn, cs);
+                }
+            }
+            let sums: [f64; SUMS] = std::array::from_fn(|m| lerp(s0[m], s1[m]));
+            let field = LocalField::from_sums(&sums, h_now);
+            let mut section = self.section_force(st, &place, &field);
+            if has_table {
+                // E = (cos μ E_x, E_y, E_z, E_K, −x E_z + cos μ L_z, x E_y + cos μ L_y)
+                // minus the model's own first-order part at rest.
+                let correction = [
+                    cos_mu * exact[0],
+                    exact[1],
+                    exact[2],
+                    exact[3],
+                    -st.x_m * exact[2] + cos_mu * exact[4],
+                    st.x_m * exact[1] + cos_mu * exact[5],
+                ];
+                let rest = LocalField::from_sums(&sums, h_rest).to_array();
+                for m in 0..6 {
+                    let linear: f64 = (0..FIELD_PARAMETERS)
+                        .map(|p| st.jacobian[p][m] * rest[p])
+                        .sum();
+                    section[m] += correction[m] - linear;
+                }
+            }
+            for m in 0..6 {
+                total[m] += st.weight_m * section[m];
+            }
+        }
+        self.hull.gravity(&place.down_body)
+            + Force6 {
+                force_n: Vector3::new(total[0], total[1], total[2]),
+                moment_n_m: Vector3::new(total[3], total[4], total[5]),
+            }
+    }
+}
+
+/// A realisation prepared for [`SectionalFroudeKrylov`]: the components and, per wet
+/// station, heading node and component, the exact linear section force times the
+/// amplitude (6 complex values as f32 pairs: surge / cos μ, sway, heave, roll, pitch
+/// lever / cos μ, yaw lever / cos μ).
+#[derive(Clone, Debug)]
+pub struct SectionalWaves {
+    waves: PreparedWaves,
+    /// Per station, heading node and component: the amplitudes of the local field's
+    /// terms (module docs).
+    fits: Vec<[f32; SUMS]>,
+    table: Vec<[f32; 12]>,
+}
+
+impl SectionalWaves {
+    /// The validated components.
+    #[must_use]
+    pub fn waves(&self) -> &PreparedWaves {
+        &self.waves
+    }
+
+    /// Size of the correction table, bytes.
+    #[must_use]
+    pub fn table_bytes(&self) -> usize {
+        self.table.len() * std::mem::size_of::<[f32; 12]>()
+            + self.fits.len() * std::mem::size_of::<[f32; SUMS]>()
+    }
+}
+
+impl WaveForce for SectionalFroudeKrylov {
+    type Waves = SectionalWaves;
+
+    fn prepare_waves(&self, waves: &WaveComponents) -> Result<SectionalWaves, WaveForceError> {
+        self.prepare(waves)
+    }
+
+    fn force(&self, state: &State, waves: &SectionalWaves, t_s: f64) -> Force6 {
+        self.force_in(state, waves, t_s)
+    }
+}
+
+/// The calm-water wetted contour of a station: the half-breadth polyline (z_bl, y) below
+/// the waterline height `z_wl_bl_m`, as segments in (y, z down from the waterline),
+/// keel first, ending with the waterline point (interpolated), or across the deck to
+/// the centreline when the whole station is under water. Empty when the keel is at or
+/// above the waterline.
+fn calm_contour(half_breadths: &[[f64; 2]], z_wl_bl_m: f64) -> Vec<Segment> {
+    let Some(&[z0, y0]) = half_breadths.first() else {
+        return Vec::new();
+    };
+    if z0 >= z_wl_bl_m {
+        return Vec::new();
+    }
+    let depth = |z: f64| z_wl_bl_m - z;
+    let mut points: Vec<[f64; 2]> = Vec::with_capacity(half_breadths.len() + 2);
+    if y0 > 0.0 {
+        points.push([0.0, depth(z0)]);
+    }
+    points.push([y0, depth(z0)]);
+    let mut reached = false;
+    for w in half_breadths.windows(2) {
+        let ([za, ya], [zb, yb]) = (w[0], w[1]);
+        if zb >= z_wl_bl_m {
+            let s = if zb > za {
+                (z_wl_bl_m - za) / (zb - za)
+            } else {
+                1.0
+            };
+            points.push([ya + s * (yb - ya), 0.0]);
+            reached = true;
+            break;
+        }
+        points.push([yb, depth(zb)]);
+    }
+    if !reached {
+        if let Some(&[z_top, _]) = half_breadths.last() {
+            points.push([0.0, depth(z_top)]);
+        }
+    }
+    points
+        .windows(2)
+        .filter_map(|w| {
+            let (p, q) = (w[0], w[1]);
+            let (ty, tz) = (q[0] - p[0], q[1] - p[1]);
+            let length_m = ty.hypot(tz);
+            (length_m > 1e-12).then(|| Segment {
+                start_m: p,
+                end_m: q,
+                normal: [-tz / length_m, ty / length_m],
+                length_m,
+            })
+        })
+        .collect()
+}
+
+/// The line α + β y through cos(θ − k'y) at y = ±b (the surface at the two sides of
+/// the section), u = k'b: α = cos θ cos u, β = k' sin θ · sin u / u. Returns the two
+/// factors (cos u, sinc u), 1 and 1 at u = 0 (the local value and slope).
+fn side_line_factors(u: f64) -> (f64, f64) {
+    let sinc = if u.abs() < 1e-4 {
+        1.0 - u * u / 6.0
+    } else {
+        u.sin() / u
+    };
+    (u.cos(), sinc)
+}
+
+/// The least-squares rate κ of 1 − κz through e^{−kz} over z ∈ [0, D] (exact at the
+/// surface): κ = 3 (D²/2 − G₁(D))/D³ with G₁(D) = ∫₀^D z e^{−kz} dz
+/// = (1 − e^{−kD}(1 + kD))/k²; k at kD → 0, 3/(2D) at kD → ∞. 1/m.
+fn decay_fit_rate_per_m(k_per_m: f64, depth_m: f64) -> f64 {
+    let x = k_per_m * depth_m;
+    if x < 1e-2 {
+        k_per_m * (1.0 - 0.375 * x + 0.1 * x * x)
+    } else {
+        let g1 = -((-x).exp_m1() + x * (-x).exp()) / (k_per_m * k_per_m);
+        3.0 * (0.5 * depth_m * depth_m - g1) / depth_m.powi(3)
+    }
+}
+
+/// The least-squares quadratic 1 − κ₁z + ½κ₂z² through e^{−kz} over z ∈ [0, D] (exact
+/// at the surface): the normal equations with ∫z², ∫z³, ∫z⁴ and the moments
+/// H₁ = ∫z(1 − e^{−kz}) dz, H₂ = ∫z²(e^{−kz} − 1) dz, by their series for kD < 1.
+/// (κ₁, κ₂) → (k, k²) as kD → 0. 1/m, 1/m².
+fn quadratic_decay_fit(k_per_m: f64, depth_m: f64) -> (f64, f64) {
+    let (k, d) = (k_per_m, depth_m);
+    let x = k * d;
+    let (h1, h2) = if x < 1.0 {
+        // Σ_{m≥1} (−k)^m D^{m+n+1}/(m! (m+n+1)) for n = 1, 2.
+        let (mut h1, mut h2) = (0.0, 0.0);
+        let mut term = 1.0; // (−x)^m / m!
+        for m in 1..40 {
+            term *= -x / f64::from(m);
+            h1 -= term * d * d / f64::from(m + 2);
+            h2 += term * d * d * d / f64::from(m + 3);
+        }
+        (h1, h2)
+    } else {
+        let e = (-x).exp();
+        let g1 = (1.0 - e * (1.0 + x)) / (k * k);
+        let g2 = (2.0 - e * (x * x + 2.0 * x + 2.0)) / (k * k * k);
+        (0.5 * d * d - g1, g2 - d * d * d / 3.0)
+    };
+    // Basis −z and ½z²: [[D³/3, −D⁴/8], [−D⁴/8, D⁵/20]] (κ₁, κ₂) = (H₁, ½H₂).
+    let (a, b, c) = (d.powi(3) / 3.0, -d.powi(4) / 8.0, d.powi(5) / 20.0);
+    let det = a * c - b * b;
+    let (r1, r2) = (h1, 0.5 * h2);
+    ((c * r1 - b * r2) / det, (a * r2 - b * r1) / det)
+}
+
+/// The third moments (∫y³, ∫y²z, ∫yz², ∫z³) dA of a clipped section in body
+/// coordinates (z = KG − z_bl), from those in section coordinates, m⁵.
+fn body_third_moments(m: &crate::hull::section::SectionMoments, kg: f64) -> [f64; 4] {
+    let a = m.first.area_m2;
+    let (sy, sz) = (m.first.moment_y_m3, m.first.moment_z_m3);
+    let (yy, yz, zz) = (m.yy_m4, m.yz_m4, m.zz_m4);
+    let [yyy, yyz, yzz, zzz] = m.third_m5;
+    [
+        yyy,
+        kg * yy - yyz,
+        kg * kg * sy - 2.0 * kg * yz + yzz,
+        kg * kg * kg * a - 3.0 * kg * kg * sz + 3.0 * kg * zz - zzz,
+    ]
+}
+
+/// ∫₀¹ e^{tΔ} dt = (e^Δ − 1)/Δ and ∫₀¹ t e^{tΔ} dt = (e^Δ(Δ − 1) + 1)/Δ², by their
+/// series where |Δ| is small.
+fn exponential_moments(delta: Complex64) -> (Complex64, Complex64) {
+    if delta.norm() < 1e-3 {
+        let d = delta;
+        (
+            1.0 + d * (0.5 + d * (1.0 / 6.0 + d / 24.0)),
+            0.5 + d * (1.0 / 3.0 + d * (0.125 + d / 30.0)),
+        )
+    } else {
+        let e = delta.exp();
+        ((e - 1.0) / delta, (e * (delta - 1.0) + 1.0) / (delta * delta))
+    }
+}
+
+/// The exact linear Froude–Krylov force of a calm-water section per unit complex
+/// amplitude at its reference point (module docs), for wavenumber `k_per_m` and
+/// s = sin μ: [ikρg A_k, −ρg F_y, −ρg F_z, −ρg F_K, ikρg Z_k, −ikρg Y_k] with
+/// F = ∮ e^{−kz−iksy} (n_y, n_z, n_K) dl over both halves, n_K = y n_z − (z + z_ref) n_y
+/// (roll about the CG, which lies z_ref above the waterline), and the area integrals
+/// A_k = ∫ e^{−kz−iksy} dA, Z_k = ∫ (z + z_ref) e^{…} dA, Y_k = ∫ y e^{…} dA.
+///
+/// Both halves from the starboard one: a port integral is ± the conjugate of the
+/// starboard one, so the sum is 2 Re (modes even in y) or 2i Im (odd). The area
+/// integrals by Gauss's theorem, A_k = ∮ G₀(z) e^{−iksy} n_z dl with G₀ = (1 − e^{−kz})/k,
+/// ∫ z e^{…} dA = ∮ G₁(z) e^{−iksy} n_z dl with G₁ = (1 − e^{−kz}(1 + kz))/k²: both vanish
+/// on the waterline, and along a straight segment every term is an exponential of a
+/// linear function times a polynomial of degree ≤ 1, integrated exactly.
+fn exact_section_force(
+    contour: &[Segment],
+    k_per_m: f64,
+    sin_mu: f64,
+    z_ref_m: f64,
+    rho_g: f64,
+) -> [Complex64; 6] {
+    let i = Complex64::new(0.0, 1.0);
+    let (k, s) = (k_per_m, sin_mu);
+    // Starboard integrals: F_y, F_z, F_K, and for the area terms ∮ (1, y, z) e^{w} n_z,
+    // with w = −kz − iksy (decaying) and w₂ = −iksy (none).
+    let mut f = [Complex64::new(0.0, 0.0); 3];
+    let mut decay = [Complex64::new(0.0, 0.0); 3];
+    let mut flat = [Complex64::new(0.0, 0.0); 2];
+    for seg in contour {
+        let ([ya, za], [yb, zb]) = (seg.start_m, seg.end_m);
+        let [ny, nz] = seg.normal;
+        let l = seg.length_m;
+        let wa = Complex64::new(-k * za, -k * s * ya);
+        let dw = Complex64::new(-k * (zb - za), -k * s * (yb - ya));
+        let (m0, m1) = exponential_moments(dw);
+        let ea = wa.exp() * l;
+        let wa2 = Complex64::new(0.0, -k * s * ya);
+        let dw2 = Complex64::new(0.0, -k * s * (yb - ya));
+        let (q0, q1) = exponential_moments(dw2);
+        let ea2 = wa2.exp() * l;
+        // n_K = y n_z − (z + z_ref) n_y = f0 + t f1 along the segment.
+        let f0 = ya * nz - (za + z_ref_m) * ny;
+        let f1 = (yb - ya) * nz - (zb - za) * ny;
+        f[0] += ea * m0 * ny;
+        f[1] += ea * m0 * nz;
+        f[2] += ea * (m0 * f0 + m1 * f1);
+        decay[0] += ea * m0 * nz;
+        decay[1] += ea * (m0 * ya + m1 * (yb - ya)) * nz;
+        decay[2] += ea * (m0 * za + m1 * (zb - za)) * nz;
+        flat[0] += ea2 * q0 * nz;
+        flat[1] += ea2 * (q0 * ya + q1 * (yb - ya)) * nz;
+    }
+    let even = |c: Complex64| Complex64::new(2.0 * c.re, 0.0);
+    let odd = |c: Complex64| Complex64::new(0.0, 2.0 * c.im);
+    let (fy, fz, fk) = (odd(f[0]), even(f[1]), odd(f[2]));
+    // A_k = (1/k) ∮ (e^{w₂} − e^{w}) n_z; Y_k = (1/k) ∮ y (e^{w₂} − e^{w}) n_z;
+    // ∫ z e^{w} dA = (1/k²) ∮ (e^{w₂} − e^{w} − kz e^{w}) n_z.
+    let area = even((flat[0] - decay[0]) / k);
+    let y_moment = odd((flat[1] - decay[1]) / k);
+    let z_moment = even((flat[0] - decay[0] - k * decay[2]) / (k * k)) + area * z_ref_m;
+    let ik = i * k * rho_g;
+    [
+        ik * area,
+        -rho_g * fy,
+        -rho_g * fz,
+        -rho_g * fk,
+        ik * z_moment,
+        -ik * y_moment,
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hydro::frank::ContourPanel;
+    use crate::hydro::strip_excitation::{froude_krylov_2d, wave_weighted_area};
+    use approx::assert_relative_eq;
+
+    fn close(a: Complex64, b: Complex64, tol: f64) -> bool {
+        (a - b).norm() <= tol * b.norm().max(1e-30)
+    }
+
+    /// A rectangle of half beam b and draught T, ρg = 1: bottom and sides give (both
+    /// halves, a = k sin μ) F_z = e^{−kT} 2 sin(ab)/a, F_y = −2i sin(ab) G₀, F_K =
+    /// e^{−kT} Y(b) + 2i sin(ab) (G₁ + z_ref G₀), A_k = G₀ 2 sin(ab)/a, Z_k = (G₁ + z_ref G₀)
+    /// 2 sin(ab)/a, Y_k = G₀ Y(b), with G₀ = (1 − e^{−kT})/k, G₁ = (1 − e^{−kT}(1 + kT))/k²,
+    /// Y(b) = ∫ y e^{−iay} dy = −2i (sin(ab)/a² − b cos(ab)/a): analytic.
+    #[test]
+    fn val_exact_section_force_of_a_rectangle_is_analytic() {
+        let (b, t, z_ref) = (6.0, 4.0, 3.5);
+        let contour = calm_contour(&[[0.0, 0.0], [0.0, b], [10.0, b]], t);
+        assert_eq!(contour.len(), 2);
+        let i = Complex64::new(0.0, 1.0);
+        for (k, s) in [(0.05, 0.3), (0.4, 0.8), (1.2, 1.0), (0.7, -0.6)] {
+            let a: f64 = k * s;
+            let g0 = (1.0 - (-k * t).exp()) / k;
+            let g1 = (1.0 - (-k * t).exp() * (1.0 + k * t)) / (k * k);
+            let lateral = 2.0 * (a * b).sin() / a;
+            let first_y = -2.0 * i * ((a * b).sin() / (a * a) - b * (a * b).cos() / a);
+            let fz = (-k * t).exp() * lateral;
+            let fy = -2.0 * i * (a * b).sin() * g0;
+            let fk = (-k * t).exp() * first_y + 2.0 * i * (a * b).sin() * (g1 + z_ref * g0);
+            let expected = [
+                i * k * g0 * lateral,
+                -fy,
+                Complex64::new(-fz, 0.0),
+                -fk,
+                i * k * (g1 + z_ref * g0) * lateral,
+                -i * k * g0 * first_y,
+            ];
+            let got = exact_section_force(&contour, k, s, z_ref, 1.0);
+            for (m, (g, e)) in got.iter().zip(expected).enumerate() {
+                assert!(close(*g, e, 1e-11), "k {k} s {s} mode {m}: {g} vs {e}");
+            }
+        }
+    }
+
+    /// The sway, heave and roll integrals equal those of the strip theory's
+    /// `froude_krylov_2d` (exact per panel, both halves summed explicitly), and the
+    /// wave-weighted area its `wave_weighted_area` (three-point Gauss), on the RoPax
+    /// midship section: two implementations of the same integrals.
+    #[test]
+    fn val_exact_section_force_matches_strip_excitation() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("configs/hulls/ropax_offsets.csv");
+        let offsets = crate::hull::offsets::read_offsets(&path).unwrap();
+        let hull = crate::hull::Hull::from_offsets(&offsets, 15.0, &path).unwrap();
+        let station = hull
+            .sections
+            .iter()
+            .min_by(|a, b| (a.x_ap_m - 79.0).abs().total_cmp(&(b.x_ap_m - 79.0).abs()))
+            .unwrap();
+        let contour = calm_contour(&station.half_breadths, 6.1);
+        let panels: Vec<ContourPanel> = contour
+            .iter()
+            .map(|s| ContourPanel {
+                start_m: s.start_m,
+                end_m: s.end_m,
+                normal: s.normal,
+                length_m: s.length_m,
+            })
+            .collect();
+        let z_ref = 10.9 - 6.1;
+        for (k, s) in [(0.02, 0.5), (0.1, 1.0), (0.3, 0.7), (0.9, 0.2)] {
+            let mine = exact_section_force(&contour, k, s, z_ref, 1.0);
+            let strip = froude_krylov_2d(&panels, k, s, -z_ref);
+            for (m, f) in strip.iter().enumerate() {
+                assert!(close(mine[1 + m], -*f, 1e-10), "k {k} s {s}: {m}");
+            }
+            let area = wave_weighted_area(&panels, k, s);
+            assert_relative_eq!(mine[0].im / k, area, max_relative = 1e-5);
+        }
+    }
+
+    /// The least-squares fits of e^{−kz} on [0, D], against the normal equations solved
+    /// with integrals by the composite Simpson rule (an independent quadrature), and
+    /// their long-wave limits κ → k, (κ₁, κ₂) → (k, k²).
+    #[test]
+    fn val_decay_fits_are_least_squares() {
+        for (k, d) in [(0.01, 6.0), (0.08, 6.0), (0.5, 6.0), (2.0, 3.0)] {
+            let steps = 4000;
+            let h = d / f64::from(steps);
+            let simpson = |f: &dyn Fn(f64) -> f64| {
+                (0..=steps)
+                    .map(|i| {
+                        let w = if i == 0 || i == steps {
+                            1.0
+                        } else if i % 2 == 1 {
+                            4.0
+                        } else {
+                            2.0
+                        };
+                        w * f(f64::from(i) * h)
+                    })
+                    .sum::<f64>()
+                    * h
+                    / 3.0
+            };
+            let g = |z: f64| (-k * z).exp() - 1.0;
+            // Linear: minimise ∫ (g + κ z)² → κ = −∫ g z / ∫ z².
+            let kappa = -simpson(&|z| g(z) * z) / simpson(&|z| z * z);
+            assert_relative_eq!(decay_fit_rate_per_m(k, d), kappa, max_relative = 1e-9);
+            // Quadratic, basis (−z, ½z²).
+            let (a11, a12, a22) = (
+                simpson(&|z| z * z),
+                simpson(&|z| -0.5 * z * z * z),
+                simpson(&|z| 0.25 * z.powi(4)),
+            );
+            let (r1, r2) = (simpson(&|z| -g(z) * z), simpson(&|z| 0.5 * g(z) * z * z));
+            let det = a11 * a22 - a12 * a12;
+            let (k1, k2) = quadratic_decay_fit(k, d);
+            assert_relative_eq!(k1, (a22 * r1 - a12 * r2) / det, max_relative = 1e-8);
+            assert_relative_eq!(k2, (a11 * r2 - a12 * r1) / det, max_relative = 1e-7);
+        }
+        let (k, d) = (1e-4, 5.0);
+        assert_relative_eq!(decay_fit_rate_per_m(k, d), k, max_relative = 1e-3);
+        let (k1, k2) = quadratic_decay_fit(k, d);
+        assert_relative_eq!(k1, k, max_relative = 1e-3);
+        assert_relative_eq!(k2, k * k, max_relative = 1e-2);
+    }
+
+    /// The side-matching line passes through cos(θ ∓ u) at y = ±b for every phase.
+    #[test]
+    fn val_side_line_interpolates_the_sides() {
+        for u in [0.0, 1e-5, 0.3, 1.7, 4.0] {
+            let (mean, slope) = side_line_factors(u);
+            for theta in [0.0, 0.7, 2.9] {
+                // Line: cos θ · mean + y/b · u sin θ · slope.
+                for side in [1.0, -1.0] {
+                    let line = theta.cos() * mean + side * u * theta.sin() * slope;
+                    let exact = (theta - side * u).cos();
+                    assert!((line - exact).abs() < 1e-9, "u {u} θ {theta}");
+                }
+            }
+        }
+    }
+}
