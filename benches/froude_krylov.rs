@@ -93,12 +93,12 @@ fn froude_krylov(c: &mut Criterion) {
     group.bench_function("sectional_prepare_run", |b| {
         b.iter(|| sectional.prepare_waves(black_box(&sea)))
     });
-    if let Ok(panel) = PanelFroudeKrylov::new(&hull, PanelOptions::default()) {
-        if let Ok(panel_waves) = panel.prepare_waves(&sea) {
-            group.bench_function("panel_force", |b| {
-                b.iter(|| panel.force(black_box(&state), &panel_waves, black_box(t)))
-            });
-        }
+    if let Ok(panel) = PanelFroudeKrylov::new(&hull, PanelOptions::default())
+        && let Ok(panel_waves) = panel.prepare_waves(&sea)
+    {
+        group.bench_function("panel_force", |b| {
+            b.iter(|| panel.force(black_box(&state), &panel_waves, black_box(t)))
+        });
     }
     group.finish();
 }

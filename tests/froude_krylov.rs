@@ -85,8 +85,57 @@ fn inv_sectional_calm_water_is_the_hydrostatic_force() {
         let df = (a.force_n - b.force_n).norm();
         let dm = (a.moment_n_m - b.moment_n_m).norm();
         assert!(df < 1e-11 * weight, "{dz} {roll_deg}: ΔF {df} N");
-        assert!(dm < 1e-11 * weight * ship.lpp_m, "{dz} {roll_deg}: ΔM {dm} N·m");
+        assert!(
+            dm < 1e-11 * weight * ship.lpp_m,
+            "{dz} {roll_deg}: ΔM {dm} N·m"
+        );
     }
+}
+
+/// The moments about the CG of the strip-theory surge force that strip theory leaves
+/// out of pitch and yaw, per unit wave amplitude at the CG: with the section integrals
+/// Z_k = ∫_A z_b e^{−kz−iksy} dA (z_b the body depth below the CG) and
+/// Y_k = ∫_A y e^{−kz−iksy} dA, ΔM = Σ w ρg ik cos μ e^{−ikx cos μ} Z_k and
+/// ΔN = −Σ w ρg ik cos μ e^{−ikx cos μ} Y_k. The area integrals by Gauss's theorem,
+/// ∫_A f(z) g(y) dA = ∮ F(z) g(y) n_z dl with F' = f, F(0) = 0, and a four-point
+/// Gauss–Legendre rule on every contour panel, both halves.
+fn strip_surge_levers(
+    stations: &[rollrisk::hydro::strip_excitation::ExcitationStation],
+    k: f64,
+    mu: f64,
+    rho_g: f64,
+) -> [rustfft::num_complex::Complex64; 2] {
+    use rustfft::num_complex::Complex64;
+    const GL4: [(f64, f64); 4] = [
+        (0.069_431_844_202_973_7, 0.173_927_422_568_726_9),
+        (0.330_009_478_207_571_9, 0.326_072_577_431_273_1),
+        (0.669_990_521_792_428_1, 0.326_072_577_431_273_1),
+        (0.930_568_155_797_026_3, 0.173_927_422_568_726_9),
+    ];
+    let (s, c) = mu.sin_cos();
+    let i = Complex64::new(0.0, 1.0);
+    let (mut dm, mut dn) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+    for st in stations {
+        let (mut zk, mut yk) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+        for p in &st.panels {
+            for (t, w) in GL4 {
+                let y = p.start_m[0] + t * (p.end_m[0] - p.start_m[0]);
+                let z = p.start_m[1] + t * (p.end_m[1] - p.start_m[1]);
+                let g0 = -(-k * z).exp_m1() / k;
+                let g1 = (1.0 - (-k * z).exp() * (1.0 + k * z)) / (k * k);
+                let dl = w * p.length_m * p.normal[1];
+                for side in [1.0, -1.0] {
+                    let phase = Complex64::from_polar(1.0, -k * s * side * y);
+                    zk += (g1 - st.roll_axis_z_m * g0) * phase * dl;
+                    yk += g0 * side * y * phase * dl;
+                }
+            }
+        }
+        let common = st.weight_m * rho_g * i * k * c * Complex64::from_polar(1.0, -k * st.x_m * c);
+        dm += common * zk;
+        dn -= common * yk;
+    }
+    [dm, dn]
 }
 
 /// Linear consistency: in a regular wave of 0.1 m height, the RoPax fixed at its
@@ -97,12 +146,16 @@ fn inv_sectional_calm_water_is_the_hydrostatic_force() {
 /// at four instants a quarter period apart, X = [F(0) − F(T/2) − i (F(T/4) − F(3T/4))]/2a,
 /// which cancels the mean and every even harmonic of the second-order part.
 ///
-/// What differs by construction, and is reported: the sectional path averages each
-/// wave over its station's strip (sinc(k_x w/2), below 1 % at these frequencies) where
-/// strip theory samples it; both paths add the moment of the surge force about the CG
-/// to the pitch (−∫ z ∂p/∂x dV), which strip theory leaves out. Heave and roll must
-/// agree within 2 % for the sectional path and 4 % for the panel path (its surface is
-/// the ruled loft, not the trapezoidal stations, and it integrates along x exactly).
+/// Strip theory leaves the moments of the surge force about the CG out of pitch and
+/// yaw (−∫ z ∂p/∂x dV and ∫ y ∂p/∂x dV), which both paths have: they are added to the
+/// reference ([`strip_surge_levers`]), and the report shows what they are worth.
+/// Sway, heave, roll, pitch and yaw must agree within 2 % for the sectional path and
+/// 4 % for the panel path (its surface is the ruled loft, not the trapezoidal
+/// stations, and it integrates along x exactly), each relative to the largest value of
+/// that component over the three headings. What else differs by construction: the
+/// sectional path averages each wave over its station's strip (sinc(k_x w/2), below
+/// 1 % here) where strip theory samples it; the surge force, a small difference of the
+/// end pressures, is reported only.
 #[test]
 fn val_small_regular_waves_give_the_strip_theory_froude_krylov() {
     use rollrisk::hydro::frank::FrankOptions;
@@ -119,8 +172,12 @@ fn val_small_regular_waves_give_the_strip_theory_froude_krylov() {
         FrankOptions::default(),
     )
     .unwrap();
+    let stations = strip.excitation_stations();
     let omegas = [0.4, 0.6, 0.8, 1.0];
-    let headings: Vec<f64> = [30.0f64, 90.0, 150.0].iter().map(|d| d.to_radians()).collect();
+    let headings: Vec<f64> = [30.0f64, 90.0, 150.0]
+        .iter()
+        .map(|d| d.to_radians())
+        .collect();
     let (_, excitation) = strip
         .hydrodynamics(&omegas, &headings, 0.0, ship.mass_matrix.added[(0, 0)])
         .unwrap();
@@ -130,7 +187,22 @@ fn val_small_regular_waves_give_the_strip_theory_froude_krylov() {
     let amplitude = 0.05;
     let names = ["X", "Y", "Z", "K", "M", "N"];
     let mut worst = [[0.0f64; 6]; 2];
+    let mut lever_share = [0.0f64; 2];
     for (i, &omega) in omegas.iter().enumerate() {
+        let k = omega * omega / g;
+        let references: Vec<[Complex64; 6]> = headings
+            .iter()
+            .enumerate()
+            .map(|(h, &mu)| {
+                let [dm, dn] = strip_surge_levers(&stations, k, mu, hull.rho_g_n_m3());
+                let mut r = fk[i][h];
+                lever_share[0] = lever_share[0].max(dm.norm() / r[4].norm().max(1e-30));
+                lever_share[1] = lever_share[1].max(dn.norm() / r[5].norm().max(1e-30));
+                r[4] += dm;
+                r[5] += dn;
+                r
+            })
+            .collect();
         for (h, &mu) in headings.iter().enumerate() {
             let period = std::f64::consts::TAU / omega;
             let wave = WaveComponents::regular(2.0 * amplitude, period, mu, 0.0, g).unwrap();
@@ -144,28 +216,29 @@ fn val_small_regular_waves_give_the_strip_theory_froude_krylov() {
             };
             let sect = phasor(&|t| dofs(&sectional.force(&rest, &sect_run, t)));
             let pan = phasor(&|t| dofs(&panel.force(&rest, &panel_run, t)));
-            let reference = fk[i][h];
-            // Per DOF, relative to the largest of that DOF over the three headings.
             for m in 0..6 {
-                let scale = (0..headings.len())
-                    .map(|hh| fk[i][hh][m].norm())
-                    .fold(0.0, f64::max);
-                let es = (sect[m] - reference[m]).norm() / scale;
-                let ep = (pan[m] - reference[m]).norm() / scale;
+                let scale = references.iter().map(|r| r[m].norm()).fold(0.0, f64::max);
+                let es = (sect[m] - references[h][m]).norm() / scale;
+                let ep = (pan[m] - references[h][m]).norm() / scale;
                 worst[0][m] = worst[0][m].max(es);
                 worst[1][m] = worst[1][m].max(ep);
                 eprintln!(
-                    "ω {omega} μ {:.0}° {}: strip {:.4e}∠{:+.3} sectional {:+.2} % panel {:+.2} %",
+                    "ω {omega} μ {:.0}° {}: strip {:.4e}∠{:+.3} sectional {:.2} % panel {:.2} %",
                     mu.to_degrees(),
                     names[m],
-                    reference[m].norm(),
-                    reference[m].arg(),
+                    references[h][m].norm(),
+                    references[h][m].arg(),
                     100.0 * es,
                     100.0 * ep
                 );
             }
         }
     }
+    eprintln!(
+        "surge levers, largest share of the strip moment: pitch {:.1} %, yaw {:.1} %",
+        100.0 * lever_share[0],
+        100.0 * lever_share[1]
+    );
     for m in 0..6 {
         eprintln!(
             "{}: worst sectional {:.2} %, panel {:.2} %",
@@ -174,14 +247,24 @@ fn val_small_regular_waves_give_the_strip_theory_froude_krylov() {
             100.0 * worst[1][m]
         );
     }
-    for m in [2, 3] {
-        assert!(worst[0][m] < 0.02, "sectional {}: {:.2} %", names[m], 100.0 * worst[0][m]);
-        assert!(worst[1][m] < 0.04, "panel {}: {:.2} %", names[m], 100.0 * worst[1][m]);
+    for m in 1..6 {
+        assert!(
+            worst[0][m] < 0.02,
+            "sectional {}: {:.2} %",
+            names[m],
+            100.0 * worst[0][m]
+        );
+        assert!(
+            worst[1][m] < 0.04,
+            "panel {}: {:.2} %",
+            names[m],
+            100.0 * worst[1][m]
+        );
     }
 }
 
 /// Refinement study of the panel path at six instants of the acceptance run: the
-/// forces with 2, 1, 0.5 (default) and 0.25 m panels and the vertex rule, and with
+/// forces with 2, 1 (default), 0.5 and 0.25 m panels and the vertex rule, and with
 /// 0.5 m panels and the three- and seven-point Gauss rules, against 0.25 m panels with
 /// three Gauss points. The differences are measured against the spread of the
 /// reference over the six instants; the default must be within 0.3 % of it in heave,
@@ -227,7 +310,11 @@ fn val_panel_refinement_converges() {
     ] {
         let (forces, count) = evaluate(h, rule);
         let errors: [f64; 6] = std::array::from_fn(|m| {
-            let d: Vec<f64> = forces.iter().zip(&reference).map(|(f, r)| f[m] - r[m]).collect();
+            let d: Vec<f64> = forces
+                .iter()
+                .zip(&reference)
+                .map(|(f, r)| f[m] - r[m])
+                .collect();
             rms(&d) / spread[m]
         });
         eprintln!(
@@ -244,7 +331,11 @@ fn val_panel_refinement_converges() {
         }
         if h == PanelOptions::default().max_panel_size_m && rule == PanelOptions::default().rule {
             for m in [2, 3, 4] {
-                assert!(errors[m] < 3e-3, "default panels, DOF {m}: {:.3} %", 100.0 * errors[m]);
+                assert!(
+                    errors[m] < 3e-3,
+                    "default panels, DOF {m}: {:.3} %",
+                    100.0 * errors[m]
+                );
             }
         }
     }
@@ -284,15 +375,14 @@ fn val_sectional_matches_panel_in_irregular_waves() {
         .collect();
     let names = ["X", "Y", "Z", "K", "M", "N"];
     let mut worst = 0.0f64;
-    for m in 0..6 {
+    for (m, name) in names.iter().enumerate() {
         let p: Vec<f64> = samples.iter().map(|s| s.1[m]).collect();
         let d: Vec<f64> = samples.iter().map(|s| s.2[m] - s.1[m]).collect();
         let pm = mean(&p);
         let spread = rms(&p.iter().map(|v| v - pm).collect::<Vec<_>>());
         let ratio = rms(&d) / spread;
         eprintln!(
-            "{}: panel RMS about mean {spread:.4e}, RMS difference {:.4e} ({:.2} %), mean difference {:.3e}",
-            names[m],
+            "{name}: panel RMS about mean {spread:.4e}, RMS difference {:.4e} ({:.2} %), mean difference {:.3e}",
             rms(&d),
             100.0 * ratio,
             mean(&d)

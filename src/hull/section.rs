@@ -64,21 +64,23 @@ fn edge_second_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 3] {
     ]
 }
 
-/// Green's-theorem terms of the third moments of one edge (p, q): with
-/// c = y_p z_q − y_q z_p, ∫y³ dA = Σ c (y_p + y_q)(y_p² + y_q²)/20,
-/// ∫z³ dA likewise, ∫y²z dA = Σ c [z_p (3y_p² + 2y_p y_q + y_q²) + z_q (y_p² + 2y_p y_q
-/// + 3y_q²)]/60, ∫yz² dA symmetrically (the exact integrals over the triangle of the
-/// origin and the edge); returned before the division.
+/// Green's-theorem terms of the third moments of one edge (p, q), returned before the
+/// division: with c = y_p z_q − y_q z_p, ∫y³ dA = Σ c (y_p + y_q)(y_p² + y_q²)/20, ∫z³ dA
+/// likewise, ∫y²z dA = Σ c [z_p (3y_p² + 2y_p y_q + y_q²) + z_q (y_p² + 2y_p y_q +
+/// 3y_q²)]/60 and ∫yz² dA symmetrically (the exact integrals over the triangle of the
+/// origin and the edge).
 #[inline]
 fn edge_third_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 4] {
     let cross = p[0] * q[1] - q[0] * p[1];
     let ([yp, zp], [yq, zq]) = (p, q);
     [
         cross * (yp + yq) * (yp * yp + yq * yq),
-        cross * (zp * (3.0 * yp * yp + 2.0 * yp * yq + yq * yq)
-            + zq * (yp * yp + 2.0 * yp * yq + 3.0 * yq * yq)),
-        cross * (yp * (3.0 * zp * zp + 2.0 * zp * zq + zq * zq)
-            + yq * (zp * zp + 2.0 * zp * zq + 3.0 * zq * zq)),
+        cross
+            * (zp * (3.0 * yp * yp + 2.0 * yp * yq + yq * yq)
+                + zq * (yp * yp + 2.0 * yp * yq + 3.0 * yq * yq)),
+        cross
+            * (yp * (3.0 * zp * zp + 2.0 * zp * zq + zq * zq)
+                + yq * (zp * zp + 2.0 * zp * zq + 3.0 * zq * zq)),
         cross * (zp + zq) * (zp * zp + zq * zq),
     ]
 }
@@ -90,7 +92,11 @@ const MOMENT_TERMS: usize = 10;
 /// All Green's-theorem terms of one edge.
 #[inline]
 fn edge_all_terms(p: [f64; 2], q: [f64; 2]) -> [f64; MOMENT_TERMS] {
-    let (a, b, c) = (edge_terms(p, q), edge_second_terms(p, q), edge_third_terms(p, q));
+    let (a, b, c) = (
+        edge_terms(p, q),
+        edge_second_terms(p, q),
+        edge_third_terms(p, q),
+    );
     [a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], c[3]]
 }
 
@@ -113,8 +119,8 @@ impl MomentAccumulator {
     #[inline]
     fn edge(&mut self, p: [f64; 2], q: [f64; 2]) {
         let t = edge_all_terms(p, q);
-        for k in 0..MOMENT_TERMS {
-            self.terms[k] += t[k];
+        for (sum, term) in self.terms.iter_mut().zip(t) {
+            *sum += term;
         }
     }
 
@@ -131,8 +137,8 @@ impl MomentAccumulator {
     /// `end` (which becomes the last vertex).
     #[inline]
     fn add_path(&mut self, terms: &[f64; MOMENT_TERMS], end: [f64; 2]) {
-        for k in 0..MOMENT_TERMS {
-            self.terms[k] += terms[k];
+        for (sum, term) in self.terms.iter_mut().zip(terms) {
+            *sum += term;
         }
         self.last = end;
     }
@@ -375,10 +381,13 @@ impl ClipStage {
 
     /// Close the cycle: the crossing of the edge last → first, if any.
     fn finish(&mut self, mut emit: impl FnMut([f64; 2], bool)) {
-        if let (Some((q, w, q_tag)), Some((p, v, p_tag))) = (self.prev, self.first) {
-            if (w >= 0.0) != (v >= 0.0) {
-                emit(crossing(q, w, p, v), self.tags_crossings || (q_tag && p_tag));
-            }
+        if let (Some((q, w, q_tag)), Some((p, v, p_tag))) = (self.prev, self.first)
+            && (w >= 0.0) != (v >= 0.0)
+        {
+            emit(
+                crossing(q, w, p, v),
+                self.tags_crossings || (q_tag && p_tag),
+            );
         }
     }
 
@@ -442,10 +451,11 @@ impl<F: FnMut([f64; 2], [f64; 2])> TwoLineClip<F> {
             });
         });
         second.finish(|r, r_tag| emit_tagged(acc, last_tag, first_tag, on_first_line, r, r_tag));
-        if let Some(f) = acc.first {
-            if *last_tag && *first_tag {
-                on_first_line(acc.last, f);
-            }
+        if let Some(f) = acc.first
+            && *last_tag
+            && *first_tag
+        {
+            on_first_line(acc.last, f);
         }
         let acc = std::mem::replace(&mut self.acc, MomentAccumulator::new());
         acc.finish()
@@ -802,13 +812,6 @@ mod tests {
         clipped_polygon(&clipped_polygon(poly, a), b)
     }
 
-    /// ∫y², ∫yz, ∫z² of a polygon by splitting it into triangles from the origin and
-    /// integrating each with the exact three-point rule at its edge midpoints.
-    fn second_moments(poly: &[[f64; 2]]) -> [f64; 3] {
-        let t = moments_by_triangles(poly);
-        [t[0], t[1], t[2]]
-    }
-
     /// ∫y², ∫yz, ∫z², ∫y³, ∫y²z, ∫yz², ∫z³ of a polygon: triangles from the origin, each
     /// integrated by the six-point Gauss rule of degree 4 (Dunavant), exact for cubics.
     fn moments_by_triangles(poly: &[[f64; 2]]) -> [f64; 7] {
@@ -831,7 +834,15 @@ mod tests {
             let area = 0.5 * (p[0] * q[1] - q[0] * p[1]);
             for (l, w) in rule {
                 let (y, z) = (l[1] * p[0] + l[2] * q[0], l[1] * p[1] + l[2] * q[1]);
-                let f = [y * y, y * z, z * z, y * y * y, y * y * z, y * z * z, z * z * z];
+                let f = [
+                    y * y,
+                    y * z,
+                    z * z,
+                    y * y * y,
+                    y * y * z,
+                    y * z * z,
+                    z * z * z,
+                ];
                 for k in 0..7 {
                     out[k] += area * w * f[k];
                 }
@@ -875,7 +886,7 @@ mod tests {
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
         let scale = polygon_integrals(&poly).area_m2 * 20.0;
-        let mut line = |u: &mut dyn FnMut() -> f64| {
+        let line = |u: &mut dyn FnMut() -> f64| {
             let angle = (u() - 0.5) * 2.0 * std::f64::consts::PI;
             let (sa, ca) = angle.sin_cos();
             HalfPlane::new(sa, -ca, u() * 24.0 - 12.0)
@@ -908,10 +919,16 @@ mod tests {
                 (direct.moment_y_m3, fast.moment_y_m3),
                 (direct.moment_z_m3, fast.moment_z_m3),
             ] {
-                assert!((x - y).abs() < 1e-11 * scale, "{direct:?} {fast:?} {l1:?} {l2:?}");
+                assert!(
+                    (x - y).abs() < 1e-11 * scale,
+                    "{direct:?} {fast:?} {l1:?} {l2:?}"
+                );
             }
         }
-        assert!(cut_both > 1000, "the random lines must cut the polygon: {cut_both}");
+        assert!(
+            cut_both > 1000,
+            "the random lines must cut the polygon: {cut_both}"
+        );
         // With a second half-plane that holds everywhere, the one-line clip.
         let everywhere = HalfPlane::new(0.0, 0.0, 1.0);
         let l = HalfPlane::new(0.3, -1.0, 5.0);
@@ -920,7 +937,10 @@ mod tests {
         assert_relative_eq!(one.area_m2, two.area_m2, max_relative = 1e-13);
         assert_relative_eq!(one.moment_z_m3, two.moment_z_m3, max_relative = 1e-13);
         // A strip between two parallel lines: the difference of two one-line clips.
-        let (lo, hi) = (HalfPlane::new(0.0, 1.0, -3.0), HalfPlane::new(0.0, -1.0, 7.0));
+        let (lo, hi) = (
+            HalfPlane::new(0.0, 1.0, -3.0),
+            HalfPlane::new(0.0, -1.0, 7.0),
+        );
         let strip = prepared.clip2(lo, hi).first;
         let below_hi = prepared.clip(hi.a, hi.b, hi.c);
         let below_lo = prepared.clip(-lo.a, -lo.b, -lo.c);

@@ -108,19 +108,25 @@ impl PreparedWaves {
                 });
             }
         }
-        let check = |field: &str, values: &[f64], ok: fn(f64) -> bool, allowed: &str| {
-            match values.iter().position(|&v| !ok(v)) {
-                Some(index) => Err(WaveForceError::BadComponent {
-                    index,
-                    field: field.into(),
-                    value: values[index],
-                    allowed: allowed.into(),
-                }),
-                None => Ok(()),
-            }
+        let check = |field: &str, values: &[f64], ok: fn(f64) -> bool, allowed: &str| match values
+            .iter()
+            .position(|&v| !ok(v))
+        {
+            Some(index) => Err(WaveForceError::BadComponent {
+                index,
+                field: field.into(),
+                value: values[index],
+                allowed: allowed.into(),
+            }),
+            None => Ok(()),
         };
         let positive = |v: f64| v.is_finite() && v > 0.0;
-        check("omega_rad_s", &waves.omega_rad_s, positive, "finite and > 0")?;
+        check(
+            "omega_rad_s",
+            &waves.omega_rad_s,
+            positive,
+            "finite and > 0",
+        )?;
         check(
             "wavenumber_per_m",
             &waves.wavenumber_per_m,
@@ -183,8 +189,8 @@ impl PreparedWaves {
     pub fn elevation_m(&self, xi_m: f64, t_s: f64) -> f64 {
         let mut zeta = 0.0;
         for j in 0..self.len() {
-            let theta = self.omega_rad_s[j] * t_s - self.wavenumber_per_m[j] * xi_m
-                + self.phase_rad[j];
+            let theta =
+                self.omega_rad_s[j] * t_s - self.wavenumber_per_m[j] * xi_m + self.phase_rad[j];
             zeta += self.amplitude_m[j] * theta.cos();
         }
         zeta
@@ -344,7 +350,7 @@ impl WettedHull {
                 return Err(bad(key, v, "finite and > 0"));
             }
         }
-        if !(equilibrium_pitch_rad.abs() <= 0.3) {
+        if equilibrium_pitch_rad.is_nan() || equilibrium_pitch_rad.abs() > 0.3 {
             return Err(bad(
                 "equilibrium_pitch_rad",
                 equilibrium_pitch_rad,
@@ -456,7 +462,11 @@ mod tests {
     #[test]
     fn inv_prepared_waves_refuse_bad_components() {
         assert!(PreparedWaves::new(&one()).is_ok());
-        assert!(PreparedWaves::new(&WaveComponents::calm()).unwrap().is_empty());
+        assert!(
+            PreparedWaves::new(&WaveComponents::calm())
+                .unwrap()
+                .is_empty()
+        );
         let mut w = one();
         w.phase_rad.pop();
         assert_eq!(

@@ -24,7 +24,7 @@
 //! the exact pressure. The error vanishes with the panel size h: the plane triangles on
 //! the ruled patches and the interpolated cut line are O(h²), and so is the vertex rule.
 //! The refinement study of `tests/froude_krylov.rs` (in `docs/froude_krylov.md`) shows
-//! the default of 0.5 m converged.
+//! the default of 1 m converged.
 //!
 //! A band of panels whose corner heads are all below −Σ a_j min(2, k_j L) (L its
 //! diameter) is dry and skipped unopened: the bilinear interpolant of the corner heads
@@ -33,7 +33,7 @@
 //!
 //! The cost is one pressure evaluation (one cosine and, below the mean level, one
 //! exponential per wave component) per node of every band not skipped, a few tens of
-//! thousands for the RoPax at 0.5 m. This path is the reference for tests, not for the
+//! thousands for the RoPax at 1 m. This path is the reference for tests, not for the
 //! time step; it allocates nothing per evaluation (fixed-size node buffers).
 
 use nalgebra::Vector3;
@@ -96,8 +96,9 @@ impl QuadratureRule {
 /// Discretisation of the panel path.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PanelOptions {
-    /// Largest side of a panel, m. Default 0.5 m (see [`QuadratureRule::Vertex`] and
-    /// the refinement study in `docs/froude_krylov.md`).
+    /// Largest side of a panel, m. Default 1 m: in the seed's sea the forces are then
+    /// within 0.07 % of their spread of those with 0.25 m panels and Gauss points (the
+    /// refinement study in `docs/froude_krylov.md`).
     pub max_panel_size_m: f64,
     /// The integration over each wet triangle. Default [`QuadratureRule::Vertex`].
     pub rule: QuadratureRule,
@@ -106,7 +107,7 @@ pub struct PanelOptions {
 impl Default for PanelOptions {
     fn default() -> Self {
         Self {
-            max_panel_size_m: 0.5,
+            max_panel_size_m: 1.0,
             rule: QuadratureRule::Vertex,
         }
     }
@@ -272,7 +273,11 @@ impl PanelFroudeKrylov {
                     .iter()
                     .map(|(p, q)| (*p - *q).norm())
                     .fold(0.0, f64::max);
-                let highest = prev_ends.0.max(prev_ends.1).max(next_ends.0).max(next_ends.1);
+                let highest = prev_ends
+                    .0
+                    .max(prev_ends.1)
+                    .max(next_ends.0)
+                    .max(next_ends.1);
                 prev_ends = next_ends;
                 if highest < -waves.head_change_bound_m(diameter) {
                     continue;
@@ -296,7 +301,12 @@ impl PanelFroudeKrylov {
                         nodes[hi][i + 1],
                         nodes[hi][i],
                     ];
-                    let hq = [heads[lo][i], heads[lo][i + 1], heads[hi][i + 1], heads[hi][i]];
+                    let hq = [
+                        heads[lo][i],
+                        heads[lo][i + 1],
+                        heads[hi][i + 1],
+                        heads[hi][i],
+                    ];
                     for t in quad_triangles(grid.flip) {
                         wet_part(t.map(|k| q[k]), t.map(|k| hq[k]), &mut integrate);
                     }
@@ -384,6 +394,9 @@ fn divisions(length_m: f64, h: f64) -> Result<usize, WaveForceError> {
     Ok(n as usize)
 }
 
+/// A straight grid line between two points, hull coordinates (x_AP, y, z_BL), m.
+type Line = ([f64; 3], [f64; 3]);
+
 /// The grids of the closed lofted surface (module docs), body coordinates. Built in
 /// hull coordinates (x_AP, y, z_BL); the change to body coordinates reverses z and so
 /// the orientation, which the `flip` flags account for.
@@ -414,14 +427,18 @@ fn lofted_grids(hull: &WettedHull, h: f64) -> Result<Vec<Grid>, WaveForceError> 
         });
         Ok::<(), WaveForceError>(())
     };
-    // Subdivide [p, q] (two points per line end) so that no step is longer than h.
-    let refine = |ends: &[([f64; 3], [f64; 3])]| -> Result<Vec<([f64; 3], [f64; 3])>, WaveForceError> {
-        let mut out: Vec<([f64; 3], [f64; 3])> = Vec::with_capacity(ends.len() * 2);
+    // Subdivide between consecutive lines so that no step is longer than h.
+    let refine = |ends: &[Line]| -> Result<Vec<Line>, WaveForceError> {
+        let mut out: Vec<Line> = Vec::with_capacity(ends.len() * 2);
         let dist = |a: [f64; 3], b: [f64; 3]| {
             ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
         };
         let lerp = |a: [f64; 3], b: [f64; 3], t: f64| {
-            [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])]
+            [
+                a[0] + t * (b[0] - a[0]),
+                a[1] + t * (b[1] - a[1]),
+                a[2] + t * (b[2] - a[2]),
+            ]
         };
         for w in ends.windows(2) {
             let ((a0, b0), (a1, b1)) = (w[0], w[1]);
@@ -466,23 +483,16 @@ fn lofted_grids(hull: &WettedHull, h: f64) -> Result<Vec<Grid>, WaveForceError> 
         if let (Some(&[za, ya]), Some(&[zb, yb])) =
             (sa.half_breadths.last(), sb.half_breadths.last())
         {
-            let across = [
-                ([xa, -ya, za], [xb, -yb, zb]),
-                ([xa, ya, za], [xb, yb, zb]),
-            ];
+            let across = [([xa, -ya, za], [xb, -yb, zb]), ([xa, ya, za], [xb, yb, zb])];
             push(refine(&across)?, true)?;
         }
         // Bottom strip between the keel points (stations starting off the centreline).
         if let (Some(&[za, ya]), Some(&[zb, yb])) =
             (sa.half_breadths.first(), sb.half_breadths.first())
+            && (ya > 0.0 || yb > 0.0)
         {
-            if ya > 0.0 || yb > 0.0 {
-                let across = [
-                    ([xa, -ya, za], [xb, -yb, zb]),
-                    ([xa, ya, za], [xb, yb, zb]),
-                ];
-                push(refine(&across)?, false)?;
-            }
+            let across = [([xa, -ya, za], [xb, -yb, zb]), ([xa, ya, za], [xb, yb, zb])];
+            push(refine(&across)?, false)?;
         }
     }
     // End faces: lines from port to starboard at each polyline point, going up;
@@ -499,10 +509,10 @@ fn lofted_grids(hull: &WettedHull, h: f64) -> Result<Vec<Grid>, WaveForceError> 
     if let Some(first) = sections.first() {
         end_face(first, false)?;
     }
-    if sections.len() > 1 {
-        if let Some(last) = sections.last() {
-            end_face(last, true)?;
-        }
+    if sections.len() > 1
+        && let Some(last) = sections.last()
+    {
+        end_face(last, true)?;
     }
     Ok(grids)
 }
@@ -547,26 +557,59 @@ mod tests {
 
     /// A box is its own lofting: the panels close it exactly (∮ n dS = 0, volume L B D)
     /// and in calm water, where the pressure is linear, the vertex rule is exact on
-    /// every plane triangle, so the panel force is the sectional hydrostatics to
-    /// round-off, heeled to the deck edge and trimmed.
+    /// every plane triangle. Heeled (to past the deck edge) at even keel the sectional
+    /// hydrostatics are exact too and the two agree to round-off; trimmed, the
+    /// trapezoidal rule is not exact for the moments (x·A(x) is quadratic), so the panels
+    /// are compared with the solid's closed form: at zero heel the wet height above the
+    /// keel is linear in x, h = (Z_keel(x))/cos θ, and V, ∫x, ∫z follow by integrating
+    /// polynomials.
     #[test]
     fn val_box_panels_are_exact_in_calm_water() {
         let (l, b, d) = (60.0, 12.0, 8.0);
+        let (lcg, kg) = (27.0, 4.5);
         let hull = box_hull(l, b, d, 4);
         let mass = RHO * l * b * 3.0;
-        let wet = wetted(&hull, 27.0, 4.5, mass, -1.5);
+        let wet = wetted(&hull, lcg, kg, mass, -1.5);
         let panel = PanelFroudeKrylov::new(&wet, PanelOptions::default()).unwrap();
         let (n, volume) = panel.closure();
         assert!(n.norm() < 1e-9 * l * b, "{n:?}");
         assert!((volume - l * b * d).abs() < 1e-9 * l * b * d, "{volume}");
-        let hs = HydrostaticForce::new(&hull, 27.0, 4.5, mass, RHO, G);
+        let hs = HydrostaticForce::new(&hull, lcg, kg, mass, RHO, G);
         let calm = PreparedWaves::new(&WaveComponents::calm()).unwrap();
         let weight = mass * G;
-        for (z, roll, pitch) in [(-1.5, 0.0, 0.0), (-1.0, 0.3, 0.02), (0.5, 0.7, -0.03)] {
-            let a = panel.force(&state(z, roll, pitch), &calm, 0.0);
-            let e = hs.force(z, roll, pitch);
-            assert!((a.force_n - e.force_n).norm() < 1e-9 * weight, "{a:?} {e:?}");
+        for (z, roll) in [(-1.5, 0.0), (-1.0, 0.3), (0.5, 0.7)] {
+            let a = panel.force(&state(z, roll, 0.0), &calm, 0.0);
+            let e = hs.force(z, roll, 0.0);
+            assert!(
+                (a.force_n - e.force_n).norm() < 1e-9 * weight,
+                "{a:?} {e:?}"
+            );
             assert!((a.moment_n_m - e.moment_n_m).norm() < 1e-9 * weight * l);
+        }
+        for (z, pitch) in [(-1.4, 0.03), (-1.6, -0.05)] {
+            let (s, c) = f64::sin_cos(pitch);
+            // Body x from −lcg to l − lcg; wet height h(x) = h0 + h1 x above the keel.
+            let (x0, x1) = (-lcg, l - lcg);
+            let (h0, h1) = ((z + c * kg) / c, -s / c);
+            let p = |k: i32| (x1.powi(k) - x0.powi(k)) / f64::from(k);
+            let int_h = h0 * p(1) + h1 * p(2);
+            let int_xh = h0 * p(2) + h1 * p(3);
+            let int_h2 = h0 * h0 * p(1) + 2.0 * h0 * h1 * p(2) + h1 * h1 * p(3);
+            let v = b * int_h;
+            // Body z of the wet part: kg − (height above keel), mean over the height.
+            let first = Vector3::new(b * int_xh, 0.0, b * (kg * int_h - 0.5 * int_h2));
+            let down = crate::frames::down_in_body(0.0, pitch);
+            let exact_f = (mass * G - RHO * G * v) * down;
+            let exact_m = first.cross(&(-RHO * G * down));
+            let a = panel.force(&state(z, 0.0, pitch), &calm, 0.0);
+            assert!(
+                (a.force_n - exact_f).norm() < 1e-9 * weight,
+                "{a:?} {exact_f:?}"
+            );
+            assert!(
+                (a.moment_n_m - exact_m).norm() < 1e-9 * weight * l,
+                "{a:?} {exact_m:?}"
+            );
         }
     }
 
@@ -587,7 +630,11 @@ mod tests {
             ..PanelOptions::default()
         };
         let e = PanelFroudeKrylov::new(&wet, options).unwrap_err();
-        assert!(e.to_string().starts_with("`max_panel_size_m` = 0.01: must be ≥"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("`max_panel_size_m` = 0.01: must be ≥"),
+            "{e}"
+        );
     }
 
     /// Gravity and buoyancy of the lofted RoPax in calm water at three floating
@@ -595,9 +642,10 @@ mod tests {
     /// (its cross-sections between stations are the polygons of the girth-paired points
     /// interpolated linearly in x, clipped by the waterplane and integrated along x with
     /// two five-point Gauss–Legendre rules per interval). The panel's own discretisation
-    /// (plane triangles on the ruled patches) must be below a tenth of the lofting
-    /// difference, the difference between this solid and the trapezoidal sections of
-    /// [`HydrostaticForce`].
+    /// (plane triangles on the twisted ruled patches) converges at second order: from
+    /// 0.5 m to 0.25 m panels it falls by more than 2.5 and ends below a tenth of the
+    /// lofting difference, the difference between this solid and the trapezoidal
+    /// sections of [`HydrostaticForce`].
     #[test]
     fn val_ropax_panels_in_calm_water_are_the_lofted_hull() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -607,7 +655,16 @@ mod tests {
         let (lcg, kg) = (74.9, 10.9);
         let mass = RHO * 13766.0;
         let wet = wetted(&hull, lcg, kg, mass, 6.1 - kg);
-        let panel = PanelFroudeKrylov::new(&wet, PanelOptions::default()).unwrap();
+        let panels = [0.5, 0.25].map(|h| {
+            PanelFroudeKrylov::new(
+                &wet,
+                PanelOptions {
+                    max_panel_size_m: h,
+                    ..PanelOptions::default()
+                },
+            )
+            .unwrap()
+        });
         let hs = HydrostaticForce::new(&hull, lcg, kg, mass, RHO, G);
         let calm = PreparedWaves::new(&WaveComponents::calm()).unwrap();
         let gauss5 = [
@@ -622,7 +679,11 @@ mod tests {
             .iter()
             .map(|s| girth_params(&s.half_breadths))
             .collect();
-        for (z, roll, pitch) in [(6.1 - kg, 0.0, 0.0), (6.3 - kg, 0.35, 0.01), (5.0 - kg, 0.75, -0.01)] {
+        for (z, roll, pitch) in [
+            (6.1 - kg, 0.0, 0.0),
+            (6.3 - kg, 0.35, 0.01),
+            (5.0 - kg, 0.75, -0.01),
+        ] {
             let d = crate::frames::down_in_body(roll, pitch);
             let (mut volume, mut first) = (0.0, Vector3::zeros());
             let mut merged = Vec::new();
@@ -652,7 +713,11 @@ mod tests {
                         let s = clip_integrals(&poly, d.y, -d.z, c);
                         volume += dx * s.area_m2;
                         first += dx
-                            * Vector3::new(x * s.area_m2, s.moment_y_m3, kg * s.area_m2 - s.moment_z_m3);
+                            * Vector3::new(
+                                x * s.area_m2,
+                                s.moment_y_m3,
+                                kg * s.area_m2 - s.moment_z_m3,
+                            );
                     }
                 }
             }
@@ -661,17 +726,23 @@ mod tests {
                 force_n: (mass * G - RHO * G * volume) * d,
                 moment_n_m: first.cross(&buoyancy),
             };
-            let p = panel.force(&state(z, roll, pitch), &calm, 0.0);
             let trapezoid = hs.force(z, roll, pitch);
             let lofting = (lofted.force_n - trapezoid.force_n).norm();
-            let discretisation = (p.force_n - lofted.force_n).norm();
             let lofting_m = (lofted.moment_n_m - trapezoid.moment_n_m).norm();
-            let discretisation_m = (p.moment_n_m - lofted.moment_n_m).norm();
+            let errors = panels.each_ref().map(|panel| {
+                let p = panel.force(&state(z, roll, pitch), &calm, 0.0);
+                (
+                    (p.force_n - lofted.force_n).norm(),
+                    (p.moment_n_m - lofted.moment_n_m).norm(),
+                )
+            });
             eprintln!(
-                "z {z:.2} φ {roll} θ {pitch}: lofting ΔF {lofting:.4e} N ΔM {lofting_m:.4e} N·m; panel − lofted ΔF {discretisation:.3e} ΔM {discretisation_m:.3e}"
+                "z {z:.2} φ {roll} θ {pitch}: lofting ΔF {lofting:.4e} N ΔM {lofting_m:.4e} N·m; panel − lofted at 0.5 m ΔF {:.3e} ΔM {:.3e}, at 0.25 m ΔF {:.3e} ΔM {:.3e}",
+                errors[0].0, errors[0].1, errors[1].0, errors[1].1
             );
-            assert!(discretisation < 0.1 * lofting, "{discretisation} vs {lofting}");
-            assert!(discretisation_m < 0.1 * lofting_m, "{discretisation_m} vs {lofting_m}");
+            assert!(errors[1].0 < 0.4 * errors[0].0 && errors[1].1 < 0.4 * errors[0].1);
+            assert!(errors[1].0 < 0.1 * lofting, "{errors:?} vs {lofting}");
+            assert!(errors[1].1 < 0.1 * lofting_m, "{errors:?} vs {lofting_m}");
         }
     }
 }

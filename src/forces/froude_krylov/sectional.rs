@@ -447,8 +447,7 @@ impl SectionalFroudeKrylov {
     fn jacobian(&self, st: &Station, place: &Placement) -> [[f64; 6]; FIELD_PARAMETERS] {
         // Steps: 0.1 mm of elevation; 1e-6 of decay and slope; 1e-8 /m of the rest.
         let steps = [
-            1e-4, 1e-6, 1e-6, 1e-6, 1e-6, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8,
-            1e-8,
+            1e-4, 1e-6, 1e-6, 1e-6, 1e-6, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8, 1e-8,
         ];
         std::array::from_fn(|p| {
             let at = |sign: f64| {
@@ -721,10 +720,8 @@ fn calm_contour(half_breadths: &[[f64; 2]], z_wl_bl_m: f64) -> Vec<Segment> {
         }
         points.push([yb, depth(zb)]);
     }
-    if !reached {
-        if let Some(&[z_top, _]) = half_breadths.last() {
-            points.push([0.0, depth(z_top)]);
-        }
+    if !reached && let Some(&[z_top, _]) = half_breadths.last() {
+        points.push([0.0, depth(z_top)]);
     }
     points
         .windows(2)
@@ -823,7 +820,10 @@ fn exponential_moments(delta: Complex64) -> (Complex64, Complex64) {
         )
     } else {
         let e = delta.exp();
-        ((e - 1.0) / delta, (e * (delta - 1.0) + 1.0) / (delta * delta))
+        (
+            (e - 1.0) / delta,
+            (e * (delta - 1.0) + 1.0) / (delta * delta),
+        )
     }
 }
 
@@ -975,8 +975,28 @@ mod tests {
             for (m, f) in strip.iter().enumerate() {
                 assert!(close(mine[1 + m], -*f, 1e-10), "k {k} s {s}: {m}");
             }
-            let area = wave_weighted_area(&panels, k, s);
-            assert_relative_eq!(mine[0].im / k, area, max_relative = 1e-5);
+            // The strip module's three-point Gauss rule, on panels cut in 16 to converge.
+            let fine: Vec<ContourPanel> = panels
+                .iter()
+                .flat_map(|p| {
+                    (0..16).map(move |q| {
+                        let lerp = |t: f64| {
+                            [
+                                p.start_m[0] + t * (p.end_m[0] - p.start_m[0]),
+                                p.start_m[1] + t * (p.end_m[1] - p.start_m[1]),
+                            ]
+                        };
+                        ContourPanel {
+                            start_m: lerp(f64::from(q) / 16.0),
+                            end_m: lerp(f64::from(q + 1) / 16.0),
+                            normal: p.normal,
+                            length_m: p.length_m / 16.0,
+                        }
+                    })
+                })
+                .collect();
+            let area = wave_weighted_area(&fine, k, s);
+            assert_relative_eq!(mine[0].im / k, area, max_relative = 1e-8);
         }
     }
 
@@ -1032,7 +1052,7 @@ mod tests {
     fn val_side_line_interpolates_the_sides() {
         for u in [0.0, 1e-5, 0.3, 1.7, 4.0] {
             let (mean, slope) = side_line_factors(u);
-            for theta in [0.0, 0.7, 2.9] {
+            for theta in [0.0f64, 0.7, 2.9] {
                 // Line: cos θ · mean + y/b · u sin θ · slope.
                 for side in [1.0, -1.0] {
                     let line = theta.cos() * mean + side * u * theta.sin() * slope;
