@@ -21,8 +21,9 @@ pub enum Command {
     /// Run one simulation and write its time series and summary.
     ///
     /// Reads a run file (which names a ship file), integrates the 6-DOF motion with RK4
-    /// and writes DIR/timeseries.parquet and DIR/summary.json. Nothing is written when
-    /// the input is invalid.
+    /// and writes DIR/timeseries.parquet, DIR/summary.json and DIR/roll.svg. With a
+    /// [waves] table the ship sails in waves (non-linear Froude–Krylov, diffraction,
+    /// radiation memory). Nothing is written when the input is invalid.
     ///
     /// Example:
     ///   rollrisk simulate configs/ropax_turning_calm.toml --out results/turning

@@ -64,7 +64,7 @@ fn run(cli: Cli) -> Exit {
                     format!(", roll {:.2}° to {:.2}°", r.min_deg, r.max_deg)
                 });
                 let text = format!(
-                    "{}: {} of {:.0} s simulated in {:.2} s ({:.0} × real time){roll}; wrote {}/timeseries.parquet and summary.json\n",
+                    "{}: {} of {:.0} s simulated in {:.2} s ({:.0} × real time){roll}; wrote {}/timeseries.parquet, summary.json and roll.svg\n",
                     s.manoeuvre,
                     s.end,
                     s.end_time_s,

@@ -61,6 +61,9 @@ pub struct Ship {
     pub gm_t_m: f64,
     /// Total roll inertia I_x + a₄₄, kg·m².
     pub roll_inertia_total_kg_m2: f64,
+    /// Whether the total roll inertia was fixed by `mass.roll_period_s` (then the
+    /// period is kept when the added mass changes).
+    pub roll_inertia_from_period: bool,
     /// Natural roll period 2π √((I_x + a₄₄)/(ρ g ∇ GM)), s (NaN when GM ≤ 0).
     pub roll_period_s: f64,
     /// Mass matrix M_RB + A.
@@ -418,6 +421,7 @@ impl Ship {
             design_hydrostatics: design,
             gm_t_m: gm,
             roll_inertia_total_kg_m2: roll_inertia_total,
+            roll_inertia_from_period: raw.mass.roll_period_s.is_some() && gm > 0.0,
             roll_period_s,
             mass_matrix,
             forces,
@@ -460,6 +464,39 @@ impl Ship {
         s.eta[5] = heading_rad;
         s.nu[0] = speed_m_s;
         s
+    }
+
+    /// The mass matrix in waves, M_RB + A: the constant estimates of the radiating DOFs
+    /// (sway, heave, roll, pitch, yaw and their couplings) replaced by the
+    /// infinite-frequency added mass `added_mass_inf` (a∞ of the hydrodynamic data, body
+    /// axes at the CG); surge keeps its constant added mass ([`crate::forces::seaway`]). When the roll inertia was fixed by
+    /// `mass.roll_period_s`, I_x is chosen so that the natural roll period stays:
+    /// I_x = (I_x + a₄₄)_total − a₄₄(ω_φ), with `a44_at_roll_frequency` the data's a₄₄ at
+    /// ω_φ = 2π/T_φ (kg·m²); otherwise I_x is kept.
+    ///
+    /// # Errors
+    /// [`SimError::SingularMassMatrix`] when the result is not positive definite (I_x ≤ 0
+    /// when the data's a₄₄ exceeds the total roll inertia).
+    pub fn seaway_mass_matrix(
+        &self,
+        added_mass_inf: &Matrix6<f64>,
+        a44_at_roll_frequency: f64,
+    ) -> Result<MassMatrix, SimError> {
+        let base = &self.mass_matrix;
+        let mut added = base.added;
+        for i in crate::forces::seaway::MEMORY_DOFS {
+            for j in crate::forces::seaway::MEMORY_DOFS {
+                added[(i, j)] = added_mass_inf[(i, j)];
+            }
+        }
+        let mut inertia = base.inertia_kg_m2;
+        if self.roll_inertia_from_period {
+            inertia[(0, 0)] = self.roll_inertia_total_kg_m2 - a44_at_roll_frequency;
+            if inertia[(0, 0)] <= 0.0 {
+                return Err(SimError::SingularMassMatrix);
+            }
+        }
+        MassMatrix::new(base.mass_kg, inertia, added)
     }
 
     /// Propeller rate at which thrust balances resistance at `speed_m_s` on a straight

@@ -92,52 +92,6 @@ fn inv_sectional_calm_water_is_the_hydrostatic_force() {
     }
 }
 
-/// The moments about the CG of the strip-theory surge force that strip theory leaves
-/// out of pitch and yaw, per unit wave amplitude at the CG: with the section integrals
-/// Z_k = ∫_A z_b e^{−kz−iksy} dA (z_b the body depth below the CG) and
-/// Y_k = ∫_A y e^{−kz−iksy} dA, ΔM = Σ w ρg ik cos μ e^{−ikx cos μ} Z_k and
-/// ΔN = −Σ w ρg ik cos μ e^{−ikx cos μ} Y_k. The area integrals by Gauss's theorem,
-/// ∫_A f(z) g(y) dA = ∮ F(z) g(y) n_z dl with F' = f, F(0) = 0, and a four-point
-/// Gauss–Legendre rule on every contour panel, both halves.
-fn strip_surge_levers(
-    stations: &[rollrisk::hydro::strip_excitation::ExcitationStation],
-    k: f64,
-    mu: f64,
-    rho_g: f64,
-) -> [rustfft::num_complex::Complex64; 2] {
-    use rustfft::num_complex::Complex64;
-    const GL4: [(f64, f64); 4] = [
-        (0.069_431_844_202_973_7, 0.173_927_422_568_726_9),
-        (0.330_009_478_207_571_9, 0.326_072_577_431_273_1),
-        (0.669_990_521_792_428_1, 0.326_072_577_431_273_1),
-        (0.930_568_155_797_026_3, 0.173_927_422_568_726_9),
-    ];
-    let (s, c) = mu.sin_cos();
-    let i = Complex64::new(0.0, 1.0);
-    let (mut dm, mut dn) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
-    for st in stations {
-        let (mut zk, mut yk) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
-        for p in &st.panels {
-            for (t, w) in GL4 {
-                let y = p.start_m[0] + t * (p.end_m[0] - p.start_m[0]);
-                let z = p.start_m[1] + t * (p.end_m[1] - p.start_m[1]);
-                let g0 = -(-k * z).exp_m1() / k;
-                let g1 = (1.0 - (-k * z).exp() * (1.0 + k * z)) / (k * k);
-                let dl = w * p.length_m * p.normal[1];
-                for side in [1.0, -1.0] {
-                    let phase = Complex64::from_polar(1.0, -k * s * side * y);
-                    zk += (g1 - st.roll_axis_z_m * g0) * phase * dl;
-                    yk += g0 * side * y * phase * dl;
-                }
-            }
-        }
-        let common = st.weight_m * rho_g * i * k * c * Complex64::from_polar(1.0, -k * st.x_m * c);
-        dm += common * zk;
-        dn -= common * yk;
-    }
-    [dm, dn]
-}
-
 /// Linear consistency: in a regular wave of 0.1 m height, the RoPax fixed at its
 /// calm-water position at zero speed, the dynamic part of each path's force (the force
 /// minus the calm-water one), as a phasor relative to the elevation at the CG, against
@@ -146,9 +100,9 @@ fn strip_surge_levers(
 /// at four instants a quarter period apart, X = [F(0) − F(T/2) − i (F(T/4) − F(3T/4))]/2a,
 /// which cancels the mean and every even harmonic of the second-order part.
 ///
-/// Strip theory leaves the moments of the surge force about the CG out of pitch and
-/// yaw (−∫ z ∂p/∂x dV and ∫ y ∂p/∂x dV), which both paths have: they are added to the
-/// reference ([`strip_surge_levers`]), and the report shows what they are worth.
+/// The moments of the surge force about the CG (−∫ z ∂p/∂x dV and ∫ y ∂p/∂x dV), which
+/// STF leave out, are part of the strip excitation
+/// (`strip_excitation::surge_force_moments`) as of both paths here.
 /// Sway, heave, roll, pitch and yaw must agree within 2 % for the sectional path and
 /// 4 % for the panel path (its surface is the ruled loft, not the trapezoidal
 /// stations, and it integrates along x exactly), each relative to the largest value of
@@ -172,7 +126,6 @@ fn val_small_regular_waves_give_the_strip_theory_froude_krylov() {
         FrankOptions::default(),
     )
     .unwrap();
-    let stations = strip.excitation_stations();
     let omegas = [0.4, 0.6, 0.8, 1.0];
     let headings: Vec<f64> = [30.0f64, 90.0, 150.0]
         .iter()
@@ -187,22 +140,8 @@ fn val_small_regular_waves_give_the_strip_theory_froude_krylov() {
     let amplitude = 0.05;
     let names = ["X", "Y", "Z", "K", "M", "N"];
     let mut worst = [[0.0f64; 6]; 2];
-    let mut lever_share = [0.0f64; 2];
     for (i, &omega) in omegas.iter().enumerate() {
-        let k = omega * omega / g;
-        let references: Vec<[Complex64; 6]> = headings
-            .iter()
-            .enumerate()
-            .map(|(h, &mu)| {
-                let [dm, dn] = strip_surge_levers(&stations, k, mu, hull.rho_g_n_m3());
-                let mut r = fk[i][h];
-                lever_share[0] = lever_share[0].max(dm.norm() / r[4].norm().max(1e-30));
-                lever_share[1] = lever_share[1].max(dn.norm() / r[5].norm().max(1e-30));
-                r[4] += dm;
-                r[5] += dn;
-                r
-            })
-            .collect();
+        let references: Vec<[Complex64; 6]> = fk[i].clone();
         for (h, &mu) in headings.iter().enumerate() {
             let period = std::f64::consts::TAU / omega;
             let wave = WaveComponents::regular(2.0 * amplitude, period, mu, 0.0, g).unwrap();
@@ -234,11 +173,6 @@ fn val_small_regular_waves_give_the_strip_theory_froude_krylov() {
             }
         }
     }
-    eprintln!(
-        "surge levers, largest share of the strip moment: pitch {:.1} %, yaw {:.1} %",
-        100.0 * lever_share[0],
-        100.0 * lever_share[1]
-    );
     for m in 0..6 {
         eprintln!(
             "{}: worst sectional {:.2} %, panel {:.2} %",

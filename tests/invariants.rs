@@ -33,11 +33,14 @@ fn inv_equilibrium_at_rest_does_not_drift() {
     let start = p.ship.initial_state(0.0, 0.0, 0.0);
     let (mut dz, mut droll, mut dpitch) = (0.0f64, 0.0f64, 0.0f64);
     let mut controller = idle_controller();
-    let end = p.simulator.run(start, 600.0, &mut controller, |_, s, _| {
-        dz = dz.max((s.eta[2] - start.eta[2]).abs());
-        droll = droll.max(s.eta[3].abs());
-        dpitch = dpitch.max((s.eta[4] - start.eta[4]).abs());
-    });
+    let end = p
+        .simulator
+        .clone()
+        .run(start, 600.0, &mut controller, |_, s, _| {
+            dz = dz.max((s.eta[2] - start.eta[2]).abs());
+            droll = droll.max(s.eta[3].abs());
+            dpitch = dpitch.max((s.eta[4] - start.eta[4]).abs());
+        });
     assert_eq!(end, RunEnd::Completed);
     assert!(dz < 0.01, "heave drift {dz} m");
     assert!(
@@ -100,7 +103,7 @@ fn inv_force_model_equilibrium_matches_hydrostatic_equilibrium() {
 #[test]
 fn inv_energy_conserved_without_damping() {
     let ship = ropax();
-    let sim = Simulator {
+    let mut sim = Simulator {
         mass: ship.mass_matrix.clone(),
         forces: ship.forces.hydrostatic_only(),
         rk4: rollrisk::dynamics::rk4::Rk4::new(0.05, std::path::Path::new("test")).unwrap(),
@@ -134,7 +137,7 @@ fn inv_energy_never_increases_with_damping_only() {
     let ship = ropax();
     let mut forces = ship.forces.hydrostatic_only();
     forces.damping = ship.forces.damping;
-    let sim = Simulator {
+    let mut sim = Simulator {
         mass: ship.mass_matrix.clone(),
         forces,
         rk4: rollrisk::dynamics::rk4::Rk4::new(0.05, std::path::Path::new("test")).unwrap(),

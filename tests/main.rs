@@ -10,4 +10,5 @@ mod reference_2d;
 mod reference_data;
 mod reference_hydrostatics;
 mod reference_s175;
+mod seaway;
 mod waves;

@@ -66,6 +66,32 @@ pub struct Hydrodynamics {
 pub fn compute(ship_path: &Path, speed_m_s: f64) -> Result<(Ship, Hydrodynamics), CommandError> {
     let cfg = ShipConfig::from_file(ship_path)?;
     let ship = Ship::from_config(&cfg)?;
+    let data = hydro_data(&cfg, &ship, speed_m_s)?;
+    let runtime = |e: crate::error::HydroError| {
+        CommandError::Runtime(format!("{}: {e}", ship_path.display()))
+    };
+    // b∞: zero at zero speed; at speed the STF cross terms keep U·a∞-type limits.
+    let damping_inf = damping_limit(&data.radiation);
+    let kernels =
+        RetardationKernels::compute(&data.radiation, damping_inf, KernelOptions::default())
+            .map_err(runtime)?;
+    Ok((ship, Hydrodynamics { data, kernels }))
+}
+
+/// The frequency-domain data of the ship `ship` (assembled from `cfg`) at `speed_m_s`:
+/// built-in strip theory on [`default_strip_frequencies`] × [`default_strip_headings_rad`],
+/// or the data set the ship file names (WAMIT at zero speed; Veres at the speed closest
+/// to `speed_m_s`).
+///
+/// # Errors
+/// [`CommandError::Config`] for a bad data set, [`CommandError::Runtime`] when strip
+/// theory fails.
+pub fn hydro_data(
+    cfg: &ShipConfig,
+    ship: &Ship,
+    speed_m_s: f64,
+) -> Result<HydroData, CommandError> {
+    let ship_path = cfg.path.as_path();
     let runtime = |e: crate::error::HydroError| {
         CommandError::Runtime(format!("{}: {e}", ship_path.display()))
     };
@@ -129,12 +155,7 @@ pub fn compute(ship_path: &Path, speed_m_s: f64) -> Result<(Ship, Hydrodynamics)
                 })?
         }
     };
-    // b∞: zero at zero speed; at speed the STF cross terms keep U·a∞-type limits.
-    let damping_inf = damping_limit(&data.radiation);
-    let kernels =
-        RetardationKernels::compute(&data.radiation, damping_inf, KernelOptions::default())
-            .map_err(runtime)?;
-    Ok((ship, Hydrodynamics { data, kernels }))
+    Ok(data)
 }
 
 /// The high-frequency limit of the damping: zero for the diagonal (radiated waves vanish)

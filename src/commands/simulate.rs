@@ -9,19 +9,34 @@ use std::path::Path;
 use serde::Serialize;
 
 use super::CommandError;
-use crate::config::run::{Manoeuvre, RunConfig};
+use std::sync::Arc;
+
+use nalgebra::Matrix6;
+
+use super::kernels;
+use crate::config::run::{Manoeuvre, RunConfig, SeawayConfig};
+use crate::config::sea::SeaState;
 use crate::control::manoeuvre::ManoeuvreController;
 use crate::control::steering::SteeringGear;
+use crate::dynamics::mass_matrix::MassMatrix;
 use crate::dynamics::record::Recording;
 use crate::dynamics::rk4::Rk4;
 use crate::dynamics::simulate::{RunEnd, Simulator};
-use crate::forces::calm_water::CalmWaterForces;
+use crate::forces::seaway::{
+    FroudeKrylovModel, SeawayModel, ShipForces, ramp_factor, seakeeping_kernels,
+};
+use crate::hydro::rao::radiation_at;
+use crate::hydro::retardation::{KernelOptions, RetardationKernels};
 use crate::io::Table;
 use crate::io::parquet::write_parquet;
 use crate::io::summary::write_json_atomic;
+use crate::io::svg::{Panel, Series, write_panels};
 use crate::ship::Ship;
+use crate::state::State;
+use crate::stats::SectorRoll;
 use crate::stats::{DecayMetrics, RollStats, TurningMetrics, ZigzagMetrics};
 use crate::units::m_s_to_knots;
+use crate::waves::realisation::WaveComponents;
 
 /// Roll amplitude below which a decay cycle counts as "small" for the fitted
 /// small-amplitude damping ratio, rad (3°: the linear range of roll damping).
@@ -30,6 +45,25 @@ pub const SMALL_ROLL_AMPLITUDE_RAD: f64 = 3.0 * std::f64::consts::PI / 180.0;
 /// The most output rows reserved before a run starts (about 120 MB of recording).
 const MAX_PREALLOCATED_SAMPLES: usize = 1 << 20;
 
+/// The wave model of a prepared run.
+#[derive(Clone, Debug)]
+pub struct SeawaySetup {
+    /// The per-ship wave model (for further runs with other realisations).
+    pub model: SeawayModel,
+    /// The realisation of the run file's seed.
+    pub waves: WaveComponents,
+    /// Peak frequency of the sea, rad/s (the encountered period is that of this
+    /// frequency; NaN in calm water).
+    pub peak_omega_rad_s: f64,
+    /// Where the frequency-domain data came from (`strip`, `wamit`, `veres`).
+    pub hydro_source: String,
+    /// Memory length of the radiation convolution, s.
+    pub memory_s: f64,
+    /// Natural roll period with the mass matrix in waves and the data's a₄₄ at the roll
+    /// frequency: T_φ √((I_x + a₄₄(ω_φ)) / (I_x + a₄₄)_ship), s.
+    pub natural_roll_period_s: f64,
+}
+
 /// Everything a run needs, checked.
 #[derive(Clone, Debug)]
 pub struct Prepared {
@@ -37,33 +71,139 @@ pub struct Prepared {
     pub config: RunConfig,
     /// The ship.
     pub ship: Ship,
-    /// The simulator (mass matrix, forces, integrator).
-    pub simulator: Simulator<CalmWaterForces>,
+    /// The simulator (mass matrix, forces, integrator), ready for one run.
+    pub simulator: Simulator<ShipForces>,
     /// Propeller rate held during the run, rev/s.
     pub propeller_rps: f64,
+    /// The wave model (`None`: calm-water model).
+    pub seaway: Option<SeawaySetup>,
 }
 
-/// Read and check a run file and its ship, build the simulator.
+/// Read and check a run file and its ship, build the simulator (in waves: the
+/// hydrodynamic data, the kernels, the Froude–Krylov model and the run's realisation).
 ///
 /// # Errors
-/// [`CommandError::Config`] for any bad input.
+/// [`CommandError::Config`] for any bad input, [`CommandError::Runtime`] when the
+/// hydrodynamics cannot be computed.
 pub fn prepare(run_path: &Path) -> Result<Prepared, CommandError> {
     let config = RunConfig::from_file(run_path)?;
     let ship = Ship::from_config(&config.ship)?;
     let rk4 = Rk4::new(config.dt_s, run_path)?;
-    let simulator = Simulator {
-        mass: ship.mass_matrix.clone(),
-        forces: ship.forces.clone(),
-        rk4,
-        capsize_roll_rad: config.capsize_roll_rad,
-    };
     let propeller_rps = ship.self_propulsion_rps(config.speed_m_s);
+    let (simulator, seaway) = match &config.seaway {
+        None => (
+            Simulator {
+                mass: ship.mass_matrix.clone(),
+                forces: ShipForces::calm(ship.forces.clone()),
+                rk4,
+                capsize_roll_rad: config.capsize_roll_rad,
+            },
+            None,
+        ),
+        Some(sc) => {
+            let (mass, model, hydro_source, a44) = seaway_model(&config, &ship, sc)?;
+            let natural_roll_period_s = ship.roll_period_s
+                * ((mass.inertia_kg_m2[(0, 0)] + a44) / ship.roll_inertia_total_kg_m2).sqrt();
+            let g = ship.forces.hydrostatic.g_m_s2();
+            let waves = sc.sea.components(g).map_err(|e| {
+                CommandError::Runtime(format!("{}: waves: {e}", run_path.display()))
+            })?;
+            let sea = model
+                .start_run(&waves, config.dt_s)
+                .map_err(|e| CommandError::Runtime(format!("{}: {e}", run_path.display())))?;
+            let memory_s = model.kernels.as_ref().map_or(0.0, |k| k.memory_s());
+            let peak_omega_rad_s = match &sc.sea {
+                SeaState::Calm => f64::NAN,
+                SeaState::Regular { period_s, .. } => std::f64::consts::TAU / period_s,
+                SeaState::Irregular { spectrum, .. } => spectrum.peak_frequency_rad_s(),
+            };
+            let forces = ShipForces::in_waves(ship.forces.clone(), sea, &mass.added);
+            (
+                Simulator {
+                    mass,
+                    forces,
+                    rk4,
+                    capsize_roll_rad: config.capsize_roll_rad,
+                },
+                Some(SeawaySetup {
+                    model,
+                    waves,
+                    peak_omega_rad_s,
+                    hydro_source,
+                    memory_s,
+                    natural_roll_period_s,
+                }),
+            )
+        }
+    };
     Ok(Prepared {
         config,
         ship,
         simulator,
         propeller_rps,
+        seaway,
     })
+}
+
+/// The ship's model in waves for the run `config`: the mass matrix with a∞, the wave
+/// model, the name of the hydrodynamic data's source and a₄₄ at the natural roll
+/// frequency (kg·m²). The radiation (a∞, kernels)
+/// is the zero-speed data's ([`crate::forces::seaway`]); the excitation is computed at
+/// the approach speed (strip theory, Veres) or taken at zero speed (WAMIT).
+///
+/// # Errors
+/// [`CommandError`] when the data, the kernels or the mass matrix cannot be formed.
+pub fn seaway_model(
+    config: &RunConfig,
+    ship: &Ship,
+    sc: &SeawayConfig,
+) -> Result<(MassMatrix, SeawayModel, String, f64), CommandError> {
+    let ship_path = config.ship.path.display().to_string();
+    let runtime = |what: &str, e: &dyn std::fmt::Display| {
+        CommandError::Runtime(format!("{ship_path}: {what}: {e}"))
+    };
+    let zero = kernels::hydro_data(&config.ship, ship, 0.0)?;
+    let at_speed = if config.speed_m_s > 0.0 {
+        kernels::hydro_data(&config.ship, ship, config.speed_m_s)?
+    } else {
+        zero.clone()
+    };
+    let options = KernelOptions {
+        dt_s: None,
+        memory_s: sc.memory_s,
+    };
+    let kernels = RetardationKernels::compute(&zero.radiation, Matrix6::zeros(), options)
+        .map_err(|e| runtime("kernels", &e))?;
+    let omega_roll = std::f64::consts::TAU / ship.roll_period_s;
+    let a44 = if omega_roll.is_finite() {
+        let lo = zero.radiation.omega_rad_s.first().copied().unwrap_or(0.0);
+        radiation_at(&zero.radiation, omega_roll.max(lo))
+            .map_err(|e| runtime("a44 at the roll frequency", &e))?
+            .added_mass[(3, 3)]
+    } else {
+        kernels.added_mass_inf[(3, 3)]
+    };
+    let mass = ship
+        .seaway_mass_matrix(&kernels.added_mass_inf, a44)
+        .map_err(|e| runtime("mass matrix with a∞", &e))?;
+    let excitation = at_speed.excitation.ok_or_else(|| {
+        runtime(
+            "waves",
+            &"the hydrodynamic data have no excitation forces (give a .3 file)",
+        )
+    })?;
+    let wetted = ship.wetted_hull().map_err(|e| runtime("wetted hull", &e))?;
+    let froude_krylov = FroudeKrylovModel::new(&wetted, sc.froude_krylov)
+        .map_err(|e| runtime("Froude–Krylov model", &e))?;
+    let model = SeawayModel {
+        froude_krylov,
+        excitation: Arc::new(excitation),
+        radiation: Arc::new(zero.radiation.clone()),
+        kernels: Some(Arc::new(seakeeping_kernels(&kernels))),
+        stages: sc.memory_stages,
+        wave_ramp_s: sc.wave_ramp_s,
+    };
+    Ok((mass, model, zero.source, a44))
 }
 
 /// The equilibrium in output units.
@@ -106,6 +246,10 @@ pub struct Summary {
     pub equilibrium: EquilibriumSummary,
     /// Roll statistics over the whole record.
     pub roll: Option<RollStats>,
+    /// The sea and the wave model (runs in waves only).
+    pub sea: Option<SeaSummary>,
+    /// Roll per sector of relative wave heading (runs in waves only).
+    pub roll_by_heading: Vec<SectorRoll>,
     /// Turning-circle metrics (turning circles only).
     pub turning: Option<TurningMetrics>,
     /// Roll-decay metrics (roll decays only).
@@ -114,6 +258,102 @@ pub struct Summary {
     pub zigzag: Option<ZigzagMetrics>,
     /// Warnings about the input.
     pub warnings: Vec<String>,
+}
+
+/// The sea of a run in waves, as summarised.
+#[derive(Clone, Debug, Serialize)]
+pub struct SeaSummary {
+    /// `calm`, `regular` or `irregular`.
+    pub kind: String,
+    /// Significant (irregular) or regular wave height, m.
+    pub height_m: Option<f64>,
+    /// Mean period T1 (irregular) or the period (regular), s.
+    pub period_s: Option<f64>,
+    /// Peak period of the spectrum, s.
+    pub peak_period_s: Option<f64>,
+    /// Earth direction the waves travel to, degrees clockwise from north.
+    pub direction_deg: Option<f64>,
+    /// Number of wave components.
+    pub components: usize,
+    /// Seed of the realisation (irregular seas).
+    pub seed: Option<u64>,
+    /// `sectional` or `panel`.
+    pub froude_krylov: String,
+    /// Source of the frequency-domain data.
+    pub hydrodynamics: String,
+    /// Memory length of the radiation convolution, s.
+    pub memory_s: f64,
+    /// Start-up ramp of the waves, s.
+    pub wave_ramp_s: f64,
+    /// Standard deviation of the encountered elevation at the CG after the ramp, m.
+    pub encountered_elevation_std_m: Option<f64>,
+    /// Natural roll period in the mass matrix with a∞, s (the data's a₄₄ at ω_φ added).
+    pub natural_roll_period_s: f64,
+}
+
+fn sea_summary(p: &Prepared, sw: &SeawaySetup, rec: &Recording) -> SeaSummary {
+    let sc = p.config.seaway.as_ref();
+    let (kind, height, period, direction, seed) = match sc.map(|s| &s.sea) {
+        Some(SeaState::Regular {
+            height_m,
+            period_s,
+            direction_rad,
+            ..
+        }) => (
+            "regular",
+            Some(*height_m),
+            Some(*period_s),
+            Some(direction_rad.to_degrees()),
+            None,
+        ),
+        Some(SeaState::Irregular {
+            spectrum,
+            direction_rad,
+            seed,
+            ..
+        }) => (
+            "irregular",
+            Some(spectrum.significant_height_m()),
+            Some(spectrum.mean_period_s()),
+            Some(direction_rad.to_degrees()),
+            Some(*seed),
+        ),
+        _ => ("calm", None, None, None, None),
+    };
+    let ramp = sc.map_or(0.0, |s| s.wave_ramp_s);
+    let after: Vec<f64> = rec
+        .t_s
+        .iter()
+        .zip(&rec.wave_elevation_m)
+        .filter(|(t, _)| **t >= ramp)
+        .map(|(_, z)| *z)
+        .collect();
+    let std = (after.len() > 1).then(|| {
+        let m = after.iter().sum::<f64>() / after.len() as f64;
+        (after.iter().map(|z| (z - m).powi(2)).sum::<f64>() / after.len() as f64).sqrt()
+    });
+    SeaSummary {
+        kind: kind.to_string(),
+        height_m: height,
+        period_s: period,
+        peak_period_s: sw
+            .peak_omega_rad_s
+            .is_finite()
+            .then(|| std::f64::consts::TAU / sw.peak_omega_rad_s),
+        direction_deg: direction,
+        components: sw.waves.omega_rad_s.len(),
+        seed,
+        froude_krylov: match sc.map(|s| s.froude_krylov) {
+            Some(crate::forces::seaway::FroudeKrylovPath::Panel) => "panel",
+            _ => "sectional",
+        }
+        .to_string(),
+        hydrodynamics: sw.hydro_source.clone(),
+        memory_s: sw.memory_s,
+        wave_ramp_s: ramp,
+        encountered_elevation_std_m: std,
+        natural_roll_period_s: sw.natural_roll_period_s,
+    }
 }
 
 /// A finished run.
@@ -153,19 +393,61 @@ pub fn execute(p: &Prepared) -> Outcome {
         .min(MAX_PREALLOCATED_SAMPLES);
     let mut recording = Recording::with_capacity(samples);
     let mut step: u64 = 0;
-    let end = p
-        .simulator
-        .run(initial, cfg.duration_s, &mut controller, |t, s, a| {
-            if step.is_multiple_of(every) {
-                recording.push(t, s, a);
-            }
-            step += 1;
-        });
+    let mut simulator = p.simulator.clone();
+    let g = p.ship.forces.hydrostatic.g_m_s2();
+    let sea = p.seaway.as_ref().map(|sw| SeaObserver::new(sw, cfg, g));
+    let end = simulator.run(initial, cfg.duration_s, &mut controller, |t, s, a| {
+        if step.is_multiple_of(every) {
+            recording.push(t, s, a);
+            let (elevation, mu, period) = sea
+                .as_ref()
+                .map_or((0.0, f64::NAN, f64::NAN), |o| o.observe(t, s));
+            recording.push_sea(elevation, mu, period);
+        }
+        step += 1;
+    });
     let summary = summarise(p, &recording, end);
     Outcome {
         recording,
         end,
         summary,
+    }
+}
+
+/// What the time series records of the waves.
+struct SeaObserver<'a> {
+    waves: &'a WaveComponents,
+    ramp_s: f64,
+    peak_omega_rad_s: f64,
+    peak_wavenumber_per_m: f64,
+}
+
+impl<'a> SeaObserver<'a> {
+    fn new(setup: &'a SeawaySetup, cfg: &RunConfig, g: f64) -> Self {
+        let ramp_s = cfg.seaway.as_ref().map_or(0.0, |s| s.wave_ramp_s);
+        Self {
+            waves: &setup.waves,
+            ramp_s,
+            peak_omega_rad_s: setup.peak_omega_rad_s,
+            peak_wavenumber_per_m: setup.peak_omega_rad_s.powi(2) / g,
+        }
+    }
+
+    /// (ζ at the CG with the ramp, m; μ = β − ψ in [0, 2π), rad; the encounter period
+    /// of the spectral peak 2π/|ω_p − k_p V·e_β|, s, with V the CG's velocity over
+    /// ground).
+    fn observe(&self, t_s: f64, state: &State) -> (f64, f64, f64) {
+        if self.waves.omega_rad_s.is_empty() {
+            return (0.0, f64::NAN, f64::NAN);
+        }
+        let (x, y) = (state.eta[0], state.eta[1]);
+        let elevation = ramp_factor(t_s, self.ramp_s) * self.waves.elevation_m(x, y, t_s);
+        let beta = self.waves.direction_rad;
+        let mu = (beta - state.eta[5]).rem_euclid(std::f64::consts::TAU);
+        let rate = state.eta_rate();
+        let along = rate[0] * beta.cos() + rate[1] * beta.sin();
+        let omega_e = self.peak_omega_rad_s - self.peak_wavenumber_per_m * along;
+        (elevation, mu, std::f64::consts::TAU / omega_e.abs())
     }
 }
 
@@ -223,6 +505,12 @@ fn summarise(p: &Prepared, rec: &Recording, end: RunEnd) -> Summary {
             pitch_deg: p.ship.equilibrium.pitch_rad.to_degrees(),
         },
         roll: crate::stats::roll_statistics(&roll),
+        sea: p.seaway.as_ref().map(|sw| sea_summary(p, sw, rec)),
+        roll_by_heading: if p.seaway.is_some() {
+            crate::stats::roll_by_sector(&rec.t_s, &rec.mu_rad, &roll)
+        } else {
+            Vec::new()
+        },
         turning,
         decay,
         zigzag,
@@ -258,9 +546,13 @@ pub fn timeseries_table(rec: &Recording) -> Table {
         )
         .with_column("speed_kn", rec.speed_kn())
         .with_column("drift_deg", deg(rec.drift_rad()))
+        .with_column("wave_elev_cg_m", rec.wave_elevation_m.clone())
+        .with_column("mu_deg", deg(rec.mu_rad.clone()))
+        .with_column("encounter_period_s", rec.encounter_period_s.clone())
 }
 
-/// Write `timeseries.parquet` and `summary.json` into `out_dir` (created if needed).
+/// Write `timeseries.parquet`, `summary.json` and `roll.svg` into `out_dir` (created
+/// if needed).
 ///
 /// # Errors
 /// [`CommandError::Runtime`] on any file-system or encoding failure.
@@ -287,5 +579,46 @@ pub fn write_outputs(p: &Prepared, outcome: &Outcome, out_dir: &Path) -> Result<
     .map_err(|e| CommandError::Runtime(e.to_string()))?;
     write_json_atomic(&out_dir.join("summary.json"), &outcome.summary)
         .map_err(|e| CommandError::Runtime(e.to_string()))?;
-    Ok(())
+    write_roll_figure(
+        &out_dir.join("roll.svg"),
+        &outcome.recording,
+        p.seaway.is_some(),
+    )
+}
+
+/// `roll.svg`: roll against time and, in waves, the encountered elevation at the CG and
+/// the relative heading (the seed paper's Figures 5–6).
+fn write_roll_figure(path: &Path, rec: &Recording, in_waves: bool) -> Result<(), CommandError> {
+    let series = |label: &str, values: &[f64]| Series {
+        label: label.to_string(),
+        points: rec
+            .t_s
+            .iter()
+            .copied()
+            .zip(values.iter().copied())
+            .collect(),
+    };
+    let roll_deg: Vec<f64> = rec.eta.iter().map(|e| e[3].to_degrees()).collect();
+    let mut panels = vec![Panel {
+        title: "Roll".to_string(),
+        x_label: "t [s]".to_string(),
+        y_label: "roll [deg]".to_string(),
+        series: vec![series("roll", &roll_deg)],
+    }];
+    if in_waves {
+        panels.push(Panel {
+            title: "Encountered wave elevation at the CG".to_string(),
+            x_label: "t [s]".to_string(),
+            y_label: "elevation [m]".to_string(),
+            series: vec![series("wave elevation", &rec.wave_elevation_m)],
+        });
+        let mu_deg: Vec<f64> = rec.mu_rad.iter().map(|m| m.to_degrees()).collect();
+        panels.push(Panel {
+            title: "Relative wave heading (0 following, 180 head)".to_string(),
+            x_label: "t [s]".to_string(),
+            y_label: "mu [deg]".to_string(),
+            series: vec![series("mu", &mu_deg)],
+        });
+    }
+    write_panels(path, &panels, 1).map_err(|e| CommandError::Runtime(e.to_string()))
 }

@@ -5,9 +5,12 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::check::Checker;
+use super::sea::{RawWaves, SeaState};
 use super::ship::ShipConfig;
 use super::toml_file::read_toml;
 use crate::error::ConfigError;
+use crate::forces::radiation::MemoryStages;
+use crate::forces::seaway::FroudeKrylovPath;
 use crate::units::knots_to_m_s;
 
 /// `[manoeuvre]` as written.
@@ -53,7 +56,38 @@ pub struct RawRun {
     pub capsize_roll_deg: Option<f64>,
     /// The manoeuvre.
     pub manoeuvre: RawManoeuvre,
+    /// The sea (absent: the calm-water model without radiation memory).
+    pub waves: Option<RawWaves>,
+    /// Froude–Krylov path in waves: `"sectional"` (default) or `"panel"`.
+    pub froude_krylov: Option<String>,
+    /// Memory length of the radiation convolution, s (default: where the kernels have
+    /// decayed).
+    pub memory_s: Option<f64>,
+    /// Memory force in the RK4 stages: `"interpolated"` (default), `"stage_velocity"`
+    /// or `"frozen"`.
+    pub memory_stages: Option<String>,
+    /// Start-up ramp of the wave amplitudes, s (default 20).
+    pub wave_ramp_s: Option<f64>,
 }
+
+/// The model of a run in waves, validated.
+#[derive(Clone, Debug)]
+pub struct SeawayConfig {
+    /// The sea state.
+    pub sea: SeaState,
+    /// Froude–Krylov path.
+    pub froude_krylov: FroudeKrylovPath,
+    /// Memory length, s (`None`: the kernels' own).
+    pub memory_s: Option<f64>,
+    /// Memory force in the RK4 stages.
+    pub memory_stages: MemoryStages,
+    /// Start-up ramp, s.
+    pub wave_ramp_s: f64,
+}
+
+/// Default start-up ramp of the wave amplitudes, s: about three peak periods of the
+/// seed's sea, short against a 30-minute run.
+pub const DEFAULT_WAVE_RAMP_S: f64 = 20.0;
 
 /// Turn or first-rudder direction.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -137,6 +171,8 @@ pub struct RunConfig {
     pub manoeuvre: Manoeuvre,
     /// Manoeuvre name as written.
     pub manoeuvre_name: String,
+    /// The sea and the wave-model options (`None`: calm-water model).
+    pub seaway: Option<SeawayConfig>,
 }
 
 /// The longest run accepted, s (one week): a longer one is a typo.
@@ -296,8 +332,74 @@ impl RunConfig {
                 return Err(c.error(&key("type"), format!("\"{other}\""), "one of \"free\", \"roll_decay\", \"turning_circle\", \"zigzag\", \"course_keeping\""));
             }
         };
+        let seaway = match &raw.waves {
+            None => {
+                for (key, given) in [
+                    ("froude_krylov", raw.froude_krylov.is_some()),
+                    ("memory_s", raw.memory_s.is_some()),
+                    ("memory_stages", raw.memory_stages.is_some()),
+                    ("wave_ramp_s", raw.wave_ramp_s.is_some()),
+                ] {
+                    if given {
+                        return Err(c.error(
+                            key,
+                            "given",
+                            "only with a [waves] table (the calm-water model has no wave forces)",
+                        ));
+                    }
+                }
+                None
+            }
+            Some(w) => {
+                let sea = w.check(&c)?;
+                let froude_krylov = match raw.froude_krylov.as_deref() {
+                    None | Some("sectional") => FroudeKrylovPath::Sectional,
+                    Some("panel") => FroudeKrylovPath::Panel,
+                    Some(other) => {
+                        return Err(c.error(
+                            "froude_krylov",
+                            format!("\"{other}\""),
+                            "\"sectional\" or \"panel\"",
+                        ));
+                    }
+                };
+                let memory_stages = match raw.memory_stages.as_deref() {
+                    None | Some("interpolated") => MemoryStages::Interpolated,
+                    Some("stage_velocity") => MemoryStages::StageVelocity,
+                    Some("frozen") => MemoryStages::Frozen,
+                    Some(other) => {
+                        return Err(c.error(
+                            "memory_stages",
+                            format!("\"{other}\""),
+                            "\"interpolated\", \"stage_velocity\" or \"frozen\"",
+                        ));
+                    }
+                };
+                let memory_s = match raw.memory_s {
+                    None => None,
+                    Some(m) => {
+                        Some(c.in_closed("memory_s", m, dt_s, 600.0, "s (at least dt_s)")?)
+                    }
+                };
+                let wave_ramp_s = c.in_closed(
+                    "wave_ramp_s",
+                    raw.wave_ramp_s.unwrap_or(DEFAULT_WAVE_RAMP_S),
+                    0.0,
+                    duration_s,
+                    "s (within the run)",
+                )?;
+                Some(SeawayConfig {
+                    sea,
+                    froude_krylov,
+                    memory_s,
+                    memory_stages,
+                    wave_ramp_s,
+                })
+            }
+        };
         Ok(Self {
             path: path.to_path_buf(),
+            seaway,
             ship,
             duration_s,
             dt_s,

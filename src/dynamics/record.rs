@@ -17,6 +17,12 @@ pub struct Recording {
     pub rudder_rad: Vec<f64>,
     /// Propeller rate, rev/s.
     pub propeller_rps: Vec<f64>,
+    /// Incident wave elevation at the CG (up positive), m; 0 in calm water.
+    pub wave_elevation_m: Vec<f64>,
+    /// Relative wave heading μ = β − ψ in [0, 2π), rad; NaN in calm water.
+    pub mu_rad: Vec<f64>,
+    /// Encounter period of the spectral peak, s; NaN in calm water.
+    pub encounter_period_s: Vec<f64>,
 }
 
 impl Recording {
@@ -29,6 +35,9 @@ impl Recording {
             nu: Vec::with_capacity(samples),
             rudder_rad: Vec::with_capacity(samples),
             propeller_rps: Vec::with_capacity(samples),
+            wave_elevation_m: Vec::with_capacity(samples),
+            mu_rad: Vec::with_capacity(samples),
+            encounter_period_s: Vec::with_capacity(samples),
         }
     }
 
@@ -39,6 +48,13 @@ impl Recording {
         self.nu.push(state.nu.into());
         self.rudder_rad.push(actuators.rudder_rad);
         self.propeller_rps.push(actuators.propeller_rps);
+    }
+
+    /// Append the sea columns of the sample just pushed.
+    pub fn push_sea(&mut self, elevation_m: f64, mu_rad: f64, encounter_period_s: f64) {
+        self.wave_elevation_m.push(elevation_m);
+        self.mu_rad.push(mu_rad);
+        self.encounter_period_s.push(encounter_period_s);
     }
 
     /// Number of samples.

@@ -64,11 +64,12 @@ impl<F: ForceModel> Simulator<F> {
         self.rk4.step(state, t_s, |s, t| self.rate(s, actuators, t))
     }
 
-    /// Integrate from `initial` for `duration_s`. The controller is asked once per step;
+    /// Integrate from `initial` for `duration_s`. The force model sees the initial state
+    /// and every accepted state ([`ForceModel::advance`]). The controller is asked once per step;
     /// the observer sees the state at t = 0 and after every step, with the actuators
     /// that were held over the step just taken (at t = 0, those of the first step).
     pub fn run<C, O>(
-        &self,
+        &mut self,
         initial: State,
         duration_s: f64,
         controller: &mut C,
@@ -81,6 +82,7 @@ impl<F: ForceModel> Simulator<F> {
         let dt = self.rk4.dt_s();
         let steps = (duration_s / dt).round() as u64;
         let mut state = initial;
+        self.forces.advance(0.0, &state);
         let mut actuators = controller.actuators(0.0, dt, &state);
         observer(0.0, &state, &actuators);
         for k in 0..steps {
@@ -93,6 +95,7 @@ impl<F: ForceModel> Simulator<F> {
             if !state.is_finite() {
                 return RunEnd::Diverged { t_s: t_next };
             }
+            self.forces.advance(t_next, &state);
             observer(t_next, &state, &actuators);
             if state.roll_rad().abs() > self.capsize_roll_rad {
                 return RunEnd::Capsized { t_s: t_next };

@@ -46,10 +46,14 @@ impl CalmWaterForces {
     }
 }
 
-impl ForceModel for CalmWaterForces {
-    fn evaluate(&self, state: &State, actuators: &Actuators, t_s: f64) -> Force6 {
+impl CalmWaterForces {
+    /// Every force of the model but gravity and buoyancy: resistance, propellers,
+    /// rudders, manoeuvring hull forces and damping (in waves the Froude–Krylov model
+    /// supplies the hydrostatics).
+    #[must_use]
+    pub fn without_hydrostatics(&self, state: &State, actuators: &Actuators, t_s: f64) -> Force6 {
         let nu = &state.nu;
-        let mut total = self.hydrostatic.evaluate(state, actuators, t_s);
+        let mut total = Force6::ZERO;
         if let Some(r) = &self.resistance {
             total += r.evaluate(state, actuators, t_s);
         }
@@ -69,5 +73,12 @@ impl ForceModel for CalmWaterForces {
         }
         total += self.damping.force(nu);
         total
+    }
+}
+
+impl ForceModel for CalmWaterForces {
+    fn evaluate(&self, state: &State, actuators: &Actuators, t_s: f64) -> Force6 {
+        self.hydrostatic.evaluate(state, actuators, t_s)
+            + self.without_hydrostatics(state, actuators, t_s)
     }
 }

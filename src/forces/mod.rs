@@ -15,6 +15,7 @@ pub mod radiation;
 pub mod resistance;
 pub mod roll_damping;
 pub mod rudder;
+pub mod seaway;
 
 use std::ops::{Add, AddAssign, Mul, Neg, Sub};
 
@@ -130,4 +131,9 @@ pub trait ForceModel: Send + Sync {
     /// Generalised force, body frame, about the centre of gravity, for the state at time
     /// `t_s`. Pure: called four times per RK4 step with trial states.
     fn evaluate(&self, state: &State, actuators: &Actuators, t_s: f64) -> Force6;
+
+    /// Take note of the accepted state at `t_s`: called once at the start of a run and
+    /// after every step (the radiation memory records its history here). Default: a
+    /// model without history does nothing.
+    fn advance(&mut self, _t_s: f64, _state: &State) {}
 }

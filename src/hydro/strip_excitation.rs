@@ -23,7 +23,12 @@
 //!   written with e^{iω_e t}).
 //! - Surge (not a strip mode): F₁ = −∫ ∂p/∂x dV = ikcρg ∫ e^{−ikxc} A_k(x) dx, exact by
 //!   the divergence theorem (the waterplane has no x normal), with the wave-weighted
-//!   section area A_k = ∫_A e^{−kz} cos(ksy) dA ([`wave_weighted_area`]).
+//!   section area A_k = ∫_A e^{−kz} cos(ksy) dA ([`wave_weighted_area`]). The same
+//!   x-gradient of the pressure has moments about the CG, which STF leave out and the
+//!   time-domain Froude–Krylov force has: ΔM = ikcρg ∫ e^{−ikxc} Z_k dx and
+//!   ΔN = −ikcρg ∫ e^{−ikxc} Y_k dx with Z_k = ∫_A (z − z_R) e^{−kz − iksy} dA and
+//!   Y_k = ∫_A y e^{−kz − iksy} dA ([`surge_force_moments`]); they are added to the
+//!   Froude–Krylov pitch and yaw moments.
 //!
 //! ## The ship
 //! With the vertical motion of a section η₃ − xη₅ and the lateral one η₂ + xη₆:
@@ -145,6 +150,50 @@ pub fn wave_weighted_area(panels: &[ContourPanel], k_per_m: f64, sin_mu: f64) ->
     area
 }
 
+/// The section integrals of the surge force's moments, [Z_k, Y_k] with
+/// Z_k = ∫_A (z − z_R) e^{−kz − iksy} dA and Y_k = ∫_A y e^{−kz − iksy} dA over both
+/// halves (m³), z_R the depth of the CG below the waterline. By the divergence theorem
+/// with fields that vanish on the waterline, ∫_A f(z) g(y) dA = ∮ F(z) g(y) n_z dl with
+/// F' = f, F(0) = 0: F = (1 − e^{−kz})/k for e^{−kz} and (1 − e^{−kz}(1 + kz))/k² for
+/// z e^{−kz}; a four-point Gauss–Legendre rule on every panel.
+#[must_use]
+pub fn surge_force_moments(
+    panels: &[ContourPanel],
+    k_per_m: f64,
+    sin_mu: f64,
+    roll_axis_z_m: f64,
+) -> [Complex64; 2] {
+    const GL4: [(f64, f64); 4] = [
+        (0.069_431_844_202_973_7, 0.173_927_422_568_726_9),
+        (0.330_009_478_207_571_9, 0.326_072_577_431_273_1),
+        (0.669_990_521_792_428_1, 0.326_072_577_431_273_1),
+        (0.930_568_155_797_026_3, 0.173_927_422_568_726_9),
+    ];
+    let k = k_per_m;
+    let (mut zk, mut yk) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+    for p in panels {
+        for (t, w) in GL4 {
+            let y = p.start_m[0] + t * (p.end_m[0] - p.start_m[0]);
+            let z = p.start_m[1] + t * (p.end_m[1] - p.start_m[1]);
+            let (g0, g1) = if k > 0.0 {
+                (
+                    -(-k * z).exp_m1() / k,
+                    (1.0 - (-k * z).exp() * (1.0 + k * z)) / (k * k),
+                )
+            } else {
+                (z, 0.5 * z * z)
+            };
+            let dl = w * p.length_m * p.normal[1];
+            for side in [1.0, -1.0] {
+                let phase = Complex64::from_polar(1.0, -k * sin_mu * side * y);
+                zk += (g1 - roll_axis_z_m * g0) * phase * dl;
+                yk += g0 * side * y * phase * dl;
+            }
+        }
+    }
+    [zk, yk]
+}
+
 /// The 2D diffraction integrals D_j = ∮_C φ_j (n₃ + i s n₂) e^{−kz − iksy} dl over both
 /// halves, for sway, heave and roll about the axis at depth `roll_axis_z_m`, indexed by
 /// [`SectionMode`]; m³/s per m/s (roll: m⁴/s per rad/s). The potentials are those of
@@ -239,8 +288,10 @@ pub fn ship_excitation(
         fk[1] += f[sway];
         fk[2] += f[heave];
         fk[3] += f[roll];
-        fk[4] += -x * f[heave];
-        fk[5] += x * f[sway];
+        let [zk, yk] = surge_force_moments(&station.panels, k, s, station.roll_axis_z_m);
+        let surge_gradient = i * k * c * rho_kg_m3 * g_m_s2 * phase;
+        fk[4] += -x * f[heave] + surge_gradient * zk;
+        fk[5] += x * f[sway] - surge_gradient * yk;
         diff[1] += omega_e * g[sway];
         diff[2] += omega_e * g[heave];
         diff[3] += omega_e * g[roll];

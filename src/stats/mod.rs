@@ -16,6 +16,7 @@
 
 pub mod manoeuvre;
 pub mod roll;
+pub mod sectors;
 mod series;
 
 pub use manoeuvre::{
@@ -23,3 +24,4 @@ pub use manoeuvre::{
     turning_metrics, zigzag_metrics,
 };
 pub use roll::{RollStats, roll_statistics};
+pub use sectors::{SectorRoll, roll_by_sector};

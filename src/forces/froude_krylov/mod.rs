@@ -72,7 +72,14 @@ pub trait WaveForce {
 
     /// Gravity + buoyancy + Froude–Krylov force at time `t_s` for the ship in `state`,
     /// body axes, about the CG.
-    fn force(&self, state: &State, waves: &Self::Waves, t_s: f64) -> Force6;
+    fn force(&self, state: &State, waves: &Self::Waves, t_s: f64) -> Force6 {
+        self.force_scaled(state, waves, t_s, 1.0)
+    }
+
+    /// As [`WaveForce::force`] with every wave amplitude multiplied by `wave_scale`
+    /// (the start-up ramp of a run: 0 is calm water, 1 the realisation as prepared).
+    fn force_scaled(&self, state: &State, waves: &Self::Waves, t_s: f64, wave_scale: f64)
+    -> Force6;
 }
 
 /// A validated wave realisation (the common per-run part of both paths).
@@ -200,6 +207,19 @@ impl PreparedWaves {
     /// (module docs); negative above the local surface.
     #[must_use]
     pub fn pressure_head_m(&self, xi_m: f64, z_earth_m: f64, t_s: f64) -> f64 {
+        self.scaled_pressure_head_m(xi_m, z_earth_m, t_s, 1.0)
+    }
+
+    /// [`PreparedWaves::pressure_head_m`] with the amplitudes multiplied by
+    /// `wave_scale`.
+    #[must_use]
+    pub fn scaled_pressure_head_m(
+        &self,
+        xi_m: f64,
+        z_earth_m: f64,
+        t_s: f64,
+        wave_scale: f64,
+    ) -> f64 {
         let mut dynamic = 0.0;
         if z_earth_m > 0.0 {
             for j in 0..self.len() {
@@ -210,7 +230,7 @@ impl PreparedWaves {
         } else {
             dynamic = self.elevation_m(xi_m, t_s);
         }
-        z_earth_m + dynamic
+        z_earth_m + wave_scale * dynamic
     }
 
     /// Σ a_j min(2, k_j L), m: a bound on how much the dynamic head can change between

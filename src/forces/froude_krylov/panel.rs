@@ -225,10 +225,22 @@ impl PanelFroudeKrylov {
     /// Gravity + buoyancy + Froude–Krylov force, body axes, about the CG.
     #[must_use]
     pub fn force_in(&self, state: &State, waves: &PreparedWaves, t_s: f64) -> Force6 {
+        self.force_in_scaled(state, waves, t_s, 1.0)
+    }
+
+    /// [`PanelFroudeKrylov::force_in`] with the wave amplitudes times `wave_scale`.
+    #[must_use]
+    pub fn force_in_scaled(
+        &self,
+        state: &State,
+        waves: &PreparedWaves,
+        t_s: f64,
+        wave_scale: f64,
+    ) -> Force6 {
         let place = Placement::new(state, waves);
         let head = |r: &Vector3<f64>| {
             let (xi, z) = place.earth_xi_z(r);
-            waves.pressure_head_m(xi, z, t_s)
+            waves.scaled_pressure_head_m(xi, z, t_s, wave_scale)
         };
         let gauss = self.options.rule.gauss_points();
         // ∫ p⁺/ρg n dA and ∫ p⁺/ρg (r × n) dA.
@@ -329,8 +341,14 @@ impl WaveForce for PanelFroudeKrylov {
         PreparedWaves::new(waves)
     }
 
-    fn force(&self, state: &State, waves: &PreparedWaves, t_s: f64) -> Force6 {
-        self.force_in(state, waves, t_s)
+    fn force_scaled(
+        &self,
+        state: &State,
+        waves: &PreparedWaves,
+        t_s: f64,
+        wave_scale: f64,
+    ) -> Force6 {
+        self.force_in_scaled(state, waves, t_s, wave_scale)
     }
 }
 

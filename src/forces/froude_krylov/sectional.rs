@@ -539,6 +539,20 @@ impl SectionalFroudeKrylov {
     /// Gravity + buoyancy + Froude–Krylov force, body axes, about the CG.
     #[must_use]
     pub fn force_in(&self, state: &State, run: &SectionalWaves, t_s: f64) -> Force6 {
+        self.force_in_scaled(state, run, t_s, 1.0)
+    }
+
+    /// [`SectionalFroudeKrylov::force_in`] with the wave amplitudes times `wave_scale`:
+    /// every field sum and table sum is linear in the amplitudes, so the scale multiplies
+    /// the sums.
+    #[must_use]
+    pub fn force_in_scaled(
+        &self,
+        state: &State,
+        run: &SectionalWaves,
+        t_s: f64,
+        wave_scale: f64,
+    ) -> Force6 {
         let waves = &run.waves;
         let n = waves.len();
         let (omega, k, phase) = (
@@ -603,7 +617,7 @@ impl SectionalFroudeKrylov {
                     }
                 }
                 for m in 0..6 {
-                    exact[m] = parity[m] * lerp(acc0[m], acc1[m]);
+                    exact[m] = wave_scale * parity[m] * lerp(acc0[m], acc1[m]);
                 }
                 wet_index += 1;
             } else {
@@ -613,7 +627,7 @@ impl SectionalFroudeKrylov {
                     add_fits(j, sn, cs);
                 }
             }
-            let sums: [f64; SUMS] = std::array::from_fn(|m| lerp(s0[m], s1[m]));
+            let sums: [f64; SUMS] = std::array::from_fn(|m| wave_scale * lerp(s0[m], s1[m]));
             let field = LocalField::from_sums(&sums, h_now);
             let mut section = self.section_force(st, &place, &field);
             if has_table {
@@ -682,8 +696,14 @@ impl WaveForce for SectionalFroudeKrylov {
         self.prepare(waves)
     }
 
-    fn force(&self, state: &State, waves: &SectionalWaves, t_s: f64) -> Force6 {
-        self.force_in(state, waves, t_s)
+    fn force_scaled(
+        &self,
+        state: &State,
+        waves: &SectionalWaves,
+        t_s: f64,
+        wave_scale: f64,
+    ) -> Force6 {
+        self.force_in_scaled(state, waves, t_s, wave_scale)
     }
 }
 

@@ -1,0 +1,118 @@
+//! The standard run in waves (`configs/bench_standard.toml`: RoPax, 1800 s at dt 0.05 s,
+//! 150 wave components, 60 s memory, sectional Froude–Krylov, course keeping at 16.5 kn
+//! in stern-quartering seas) through the `simulate` command's execution, one force
+//! evaluation in waves, and the floor of a force evaluation: (stations) × (wave
+//! components) phasor evaluations a_j cos(ω_j t − k_j ξ_s + ε_j), summed.
+//!
+//! Run: `RAYON_NUM_THREADS=1 cargo bench --bench seaway`. The standard run's throughput
+//! in "elements/s", one element per simulated second, is the real-time factor on one
+//! core. One RK4 step costs four force evaluations, so the floor of a run is
+//! 4 × 36 000 × floor; the ratio of a force evaluation to the floor is printed.
+
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Instant;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use rollrisk::commands::simulate::{execute, prepare};
+use rollrisk::forces::seaway::FroudeKrylovModel;
+use rollrisk::forces::{Actuators, ForceModel};
+
+fn repo(path: &str) -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+/// Σ_s Σ_j a_j cos(ω_j t − k_j ξ_s + ε_j): the phasor work of one force evaluation.
+fn phasor_floor(omega: &[f64], k: &[f64], a: &[f64], eps: &[f64], xi: &[f64], t: f64) -> f64 {
+    let mut sum = 0.0;
+    for &x in xi {
+        for j in 0..omega.len() {
+            let (s, c) = (omega[j] * t - k[j] * x + eps[j]).sin_cos();
+            sum += a[j] * c + 1e-3 * s;
+        }
+    }
+    sum
+}
+
+fn seaway(c: &mut Criterion) {
+    let prepared = match prepare(&repo("configs/bench_standard.toml")) {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("cannot prepare the standard run: {e}");
+            return;
+        }
+    };
+    let Some(setup) = prepared.seaway.as_ref() else {
+        eprintln!("the standard run is not in waves");
+        return;
+    };
+    let stations = match &setup.model.froude_krylov {
+        FroudeKrylovModel::Sectional(m) => m.station_counts().0,
+        FroudeKrylovModel::Panel(_) => 0,
+    };
+    let waves = &setup.waves;
+    let n = waves.omega_rad_s.len();
+    let xi: Vec<f64> = (0..stations)
+        .map(|s| -75.0 + 150.0 * s as f64 / stations.max(1) as f64)
+        .collect();
+    let mut state = prepared.ship.initial_state(8.0, 0.0, 5f64.to_radians());
+    state.nu[1] = -0.3;
+    state.eta[2] += 0.2;
+    let actuators = Actuators {
+        rudder_rad: 0.05,
+        propeller_rps: prepared.propeller_rps,
+    };
+    let forces = &prepared.simulator.forces;
+
+    // The ratio, measured once here (criterion reports each figure as well).
+    let reps = 2000;
+    let t0 = Instant::now();
+    for i in 0..reps {
+        black_box(forces.evaluate(black_box(&state), &actuators, 100.0 + f64::from(i) * 0.05));
+    }
+    let force_s = t0.elapsed().as_secs_f64() / f64::from(reps);
+    let t0 = Instant::now();
+    for i in 0..reps {
+        black_box(phasor_floor(
+            &waves.omega_rad_s,
+            &waves.wavenumber_per_m,
+            &waves.amplitude_m,
+            &waves.phase_rad,
+            black_box(&xi),
+            100.0 + f64::from(i) * 0.05,
+        ));
+    }
+    let floor_s = t0.elapsed().as_secs_f64() / f64::from(reps);
+    eprintln!(
+        "force evaluation {:.1} µs; floor ({stations} stations × {n} components phasors) {:.1} µs; ratio {:.2}",
+        1e6 * force_s,
+        1e6 * floor_s,
+        force_s / floor_s
+    );
+
+    let mut group = c.benchmark_group("seaway");
+    group.bench_function("force_evaluation_in_waves", |b| {
+        b.iter(|| forces.evaluate(black_box(&state), black_box(&actuators), 100.0))
+    });
+    group.bench_function("phasor_floor", |b| {
+        b.iter(|| {
+            phasor_floor(
+                &waves.omega_rad_s,
+                &waves.wavenumber_per_m,
+                &waves.amplitude_m,
+                &waves.phase_rad,
+                black_box(&xi),
+                100.0,
+            )
+        })
+    });
+    group.sample_size(10);
+    group.throughput(Throughput::Elements(prepared.config.duration_s as u64));
+    group.bench_function("standard_run_1800s", |b| {
+        b.iter(|| execute(black_box(&prepared)))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, seaway);
+criterion_main!(benches);

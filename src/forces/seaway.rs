@@ -1,0 +1,329 @@
+//! The ship in waves: every force of the seed's equations (5) for one run.
+//!
+//! F(t, η, ν) = F_FK+hs(η, t) + F_D(X_G, Y_G, ψ, t) + μ(t) + F_calm(ν, actuators),
+//! body axes at the CG, N and N·m:
+//!
+//! - F_FK+hs: gravity, buoyancy and the non-linear Froude–Krylov force on the
+//!   instantaneous wetted hull ([`super::froude_krylov`], sectional or panel path);
+//! - F_D: the linear diffraction force per wave component at the instantaneous relative
+//!   heading ([`super::diffraction`]);
+//! - μ: the Cummins memory force ([`super::radiation`]) of the radiating DOFs
+//!   [`MEMORY_DOFS`] (sway, heave, roll, pitch, yaw), whose a∞ sits in the mass matrix
+//!   ([`crate::ship::Ship::seaway_mass_matrix`]);
+//! - F_calm: resistance, propellers, rudders, manoeuvring hull forces and roll damping
+//!   of the calm-water model ([`super::calm_water`]), without its hydrostatics (the
+//!   Froude–Krylov model includes them) and without its stand-in heave and pitch damping
+//!   (the memory supplies the wave damping).
+//!
+//! ## Manoeuvring and radiation together (the seed's section 2 and equations (5))
+//! Sway, heave, roll, pitch and yaw carry a∞ in the mass matrix and the memory of the
+//! zero-speed kernels k₂₂, k₂₄, k₂₆, k₃₃, k₃₅, k₄₄, k₄₂, k₄₆, k₅₅, k₅₃, k₆₆, k₆₂, k₆₄
+//! (with the other entries among these DOFs, which vanish by symmetry). For slow
+//! manoeuvring motion the convolution tends to −(a(0) − a∞) ν̇ − (b(0) − b∞) ν with
+//! b(0) = 0, so the low-frequency added mass of manoeuvring theory is recovered and the
+//! steady turn is not damped by it; the lift and cross-flow forces of the hull stay the
+//! manoeuvring model's, Y_man = Y_v v + Y_r r + cross flow. The manoeuvring derivatives
+//! are total captive values, from which the added-mass Coriolis parts are taken away
+//! ([`super::manoeuvring`]); in waves those parts are formed with the a∞ of the mass
+//! matrix ([`ShipForces::in_waves`]), so the sum is still the measured derivative. Surge
+//! keeps its constant added mass (strip theory has no surge radiation). At forward
+//! speed the speed terms of the radiation enter through the Coriolis terms of a∞ in the
+//! body frame ([`crate::dynamics::mass_matrix`]), as in Fossen's unified
+//! manoeuvring–seakeeping model; the frequency-domain forward-speed (STF) radiation
+//! terms are not added again.
+//!
+//! ## Start-up ramp
+//! The wave amplitudes grow as r(t) = ½(1 − cos(π t / T_r)) over the first T_r seconds
+//! (`wave_ramp_s`; 0 switches the ramp off): every term that the waves cause (the
+//! incident pressure, the diffraction force) is scaled by r, so a run that starts in
+//! calm-water equilibrium does not receive a jolt that would set off slow, undamped
+//! horizontal-plane drifts at zero speed.
+//!
+//! ## Memory within the RK4 stages
+//! The memory history is pushed once per accepted step ([`ForceModel::advance`]); the
+//! stages evaluate it by [`MemoryStages`] (default: the τ = 0 term follows the stage
+//! velocity and the lag part is interpolated in time over the step).
+
+use std::sync::Arc;
+
+use nalgebra::{Matrix6, Vector3};
+
+use super::calm_water::CalmWaterForces;
+use super::diffraction::{DiffractionError, DiffractionForce};
+use super::froude_krylov::panel::{PanelFroudeKrylov, PanelOptions};
+use super::froude_krylov::sectional::{SectionalFroudeKrylov, SectionalWaves};
+use super::froude_krylov::{PreparedWaves, WaveForce, WettedHull};
+use super::radiation::{MemoryStages, RadiationMemory};
+use super::{Actuators, Force6, ForceModel};
+use crate::error::{HydroError, WaveForceError};
+use crate::hydro::coefficients::{ExcitationForces, RadiationCoefficients};
+use crate::hydro::retardation::RetardationKernels;
+use crate::state::State;
+use crate::waves::realisation::WaveComponents;
+
+/// The radiating DOFs of the memory convolution and of a∞ in the mass matrix (0-based:
+/// sway, heave, roll, pitch, yaw), as in the seed's equations (5).
+pub const MEMORY_DOFS: [usize; 5] = [1, 2, 3, 4, 5];
+
+/// Which Froude–Krylov path a run uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum FroudeKrylovPath {
+    /// The fast sectional method (the default).
+    #[default]
+    Sectional,
+    /// The exact panel integration (the reference; slow).
+    Panel,
+}
+
+/// The Froude–Krylov model of a ship, either path, shared read-only by its runs.
+#[derive(Clone, Debug)]
+pub enum FroudeKrylovModel {
+    /// The sectional path.
+    Sectional(Arc<SectionalFroudeKrylov>),
+    /// The panel path.
+    Panel(Arc<PanelFroudeKrylov>),
+}
+
+/// The Froude–Krylov model of one run with its prepared waves.
+#[derive(Clone, Debug)]
+enum FroudeKrylovRun {
+    Sectional(Arc<SectionalFroudeKrylov>, SectionalWaves),
+    Panel(Arc<PanelFroudeKrylov>, PreparedWaves),
+}
+
+impl FroudeKrylovRun {
+    fn force(&self, state: &State, t_s: f64, wave_scale: f64) -> Force6 {
+        match self {
+            Self::Sectional(model, waves) => model.force_in_scaled(state, waves, t_s, wave_scale),
+            Self::Panel(model, waves) => model.force_in_scaled(state, waves, t_s, wave_scale),
+        }
+    }
+}
+
+/// Why a ship cannot be put into waves.
+#[derive(Debug, thiserror::Error)]
+pub enum SeawayError {
+    /// The Froude–Krylov model rejected the hull or the waves.
+    #[error("Froude–Krylov force: {0}")]
+    FroudeKrylov(#[from] WaveForceError),
+    /// The excitation data cannot give the diffraction force.
+    #[error("diffraction force: {0}")]
+    Diffraction(#[from] DiffractionError),
+    /// The kernels cannot be resampled at the run's step.
+    #[error("radiation memory: {0}")]
+    Memory(#[from] HydroError),
+}
+
+/// Everything of a ship in waves that does not depend on the run (read-only, shared).
+#[derive(Clone, Debug)]
+pub struct SeawayModel {
+    /// The Froude–Krylov model.
+    pub froude_krylov: FroudeKrylovModel,
+    /// Excitation transfer functions (the diffraction part is used).
+    pub excitation: Arc<ExcitationForces>,
+    /// The zero-speed radiation coefficients the kernels were computed from (for
+    /// frequency-domain checks and reports).
+    pub radiation: Arc<RadiationCoefficients>,
+    /// Retardation kernels with every entry outside [`MEMORY_DOFS`] × [`MEMORY_DOFS`]
+    /// set to zero; `None`: no memory force.
+    pub kernels: Option<Arc<RetardationKernels>>,
+    /// Treatment of the memory force inside the RK4 stages.
+    pub stages: MemoryStages,
+    /// Duration of the start-up ramp of the wave amplitudes, s (0: none).
+    pub wave_ramp_s: f64,
+}
+
+/// A copy of `kernels` with every entry outside [`MEMORY_DOFS`] × [`MEMORY_DOFS`] zero.
+#[must_use]
+pub fn seakeeping_kernels(kernels: &RetardationKernels) -> RetardationKernels {
+    let mut k = kernels.clone();
+    for i in 0..6 {
+        for j in 0..6 {
+            if !(MEMORY_DOFS.contains(&i) && MEMORY_DOFS.contains(&j)) {
+                k.values[6 * i + j].iter_mut().for_each(|v| *v = 0.0);
+            }
+        }
+    }
+    k
+}
+
+impl FroudeKrylovModel {
+    /// Build the chosen path for `hull` (the panel path with its default panels).
+    ///
+    /// # Errors
+    /// [`WaveForceError`] from the panel mesh.
+    pub fn new(hull: &WettedHull, path: FroudeKrylovPath) -> Result<Self, WaveForceError> {
+        Ok(match path {
+            FroudeKrylovPath::Sectional => {
+                Self::Sectional(Arc::new(SectionalFroudeKrylov::new(hull)))
+            }
+            FroudeKrylovPath::Panel => Self::Panel(Arc::new(PanelFroudeKrylov::new(
+                hull,
+                PanelOptions::default(),
+            )?)),
+        })
+    }
+
+    fn start(&self, waves: &WaveComponents) -> Result<FroudeKrylovRun, WaveForceError> {
+        Ok(match self {
+            Self::Sectional(m) => FroudeKrylovRun::Sectional(m.clone(), m.prepare_waves(waves)?),
+            Self::Panel(m) => FroudeKrylovRun::Panel(m.clone(), m.prepare_waves(waves)?),
+        })
+    }
+}
+
+impl SeawayModel {
+    /// The per-run forces for the realisation `waves` at the simulation step `dt_s`.
+    /// Allocates the run's tables and memory history once.
+    ///
+    /// # Errors
+    /// [`SeawayError`] when the waves, the excitation data or the kernels are unusable.
+    pub fn start_run(&self, waves: &WaveComponents, dt_s: f64) -> Result<SeaForces, SeawayError> {
+        let memory = match &self.kernels {
+            Some(k) => Some(RadiationMemory::new(k, dt_s)?),
+            None => None,
+        };
+        Ok(SeaForces {
+            froude_krylov: self.froude_krylov.start(waves)?,
+            diffraction: DiffractionForce::new(&self.excitation, waves)?,
+            memory,
+            stages: self.stages,
+            wave_ramp_s: self.wave_ramp_s,
+            dt_s,
+            step_start_s: 0.0,
+            waves: waves.clone(),
+        })
+    }
+}
+
+/// The wave-dependent forces of one run (owned by the run: the memory history changes).
+#[derive(Clone, Debug)]
+pub struct SeaForces {
+    froude_krylov: FroudeKrylovRun,
+    diffraction: DiffractionForce,
+    memory: Option<RadiationMemory>,
+    stages: MemoryStages,
+    wave_ramp_s: f64,
+    dt_s: f64,
+    /// Start of the current step, s (the time of the last push).
+    step_start_s: f64,
+    waves: WaveComponents,
+}
+
+/// The start-up ramp r(t) = ½(1 − cos(π t/T_r)) for 0 ≤ t < T_r, 0 before, 1 after
+/// (and 1 when T_r ≤ 0).
+#[must_use]
+pub fn ramp_factor(t_s: f64, ramp_s: f64) -> f64 {
+    if ramp_s <= 0.0 || t_s >= ramp_s {
+        1.0
+    } else {
+        0.5 * (1.0 - (std::f64::consts::PI * t_s.max(0.0) / ramp_s).cos())
+    }
+}
+
+impl SeaForces {
+    /// The ramp factor of this run at `t_s` ([`ramp_factor`]).
+    #[must_use]
+    pub fn ramp(&self, t_s: f64) -> f64 {
+        ramp_factor(t_s, self.wave_ramp_s)
+    }
+
+    /// The realisation of this run.
+    #[must_use]
+    pub fn waves(&self) -> &WaveComponents {
+        &self.waves
+    }
+
+    /// Incident wave elevation (up positive, m) at the earth point (x, y) at `t_s`,
+    /// ramp included.
+    #[must_use]
+    pub fn elevation_m(&self, x_m: f64, y_m: f64, t_s: f64) -> f64 {
+        self.ramp(t_s) * self.waves.elevation_m(x_m, y_m, t_s)
+    }
+
+    /// F_FK+hs + F_D + μ in the state `state` at `t_s` (within the current step).
+    #[must_use]
+    pub fn force(&self, state: &State, t_s: f64) -> Force6 {
+        let r = self.ramp(t_s);
+        let mut total = self.froude_krylov.force(state, t_s, r);
+        if r != 0.0 && !self.waves.omega_rad_s.is_empty() {
+            let d = self
+                .diffraction
+                .force(state.eta[0], state.eta[1], state.eta[5], t_s);
+            total += Force6 {
+                force_n: Vector3::new(d[0], d[1], d[2]) * r,
+                moment_n_m: Vector3::new(d[3], d[4], d[5]) * r,
+            };
+        }
+        if let Some(memory) = &self.memory {
+            let fraction = (t_s - self.step_start_s) / self.dt_s;
+            let m = memory.stage_force(self.stages, fraction, &state.nu.into());
+            total += Force6 {
+                force_n: Vector3::new(m[0], m[1], m[2]),
+                moment_n_m: Vector3::new(m[3], m[4], m[5]),
+            };
+        }
+        total
+    }
+
+    /// Record the accepted state at `t_s` in the memory history.
+    pub fn advance(&mut self, t_s: f64, state: &State) {
+        self.step_start_s = t_s;
+        if let Some(memory) = &mut self.memory {
+            memory.push(&state.nu.into());
+        }
+    }
+}
+
+/// The forces of a ship in one run: calm water alone, or in waves.
+#[derive(Clone, Debug)]
+pub struct ShipForces {
+    /// The calm-water model (in waves: everything but its hydrostatics and its heave and
+    /// pitch stand-in damping).
+    pub calm: CalmWaterForces,
+    /// The wave forces of the run (`None`: the calm-water model of the ship issue).
+    pub sea: Option<SeaForces>,
+}
+
+impl ShipForces {
+    /// The calm-water model only.
+    #[must_use]
+    pub fn calm(calm: CalmWaterForces) -> Self {
+        Self { calm, sea: None }
+    }
+
+    /// In waves: the calm-water forces without their hydrostatics and their heave and
+    /// pitch stand-in damping, plus `sea`; the manoeuvring hull's added-mass Coriolis
+    /// corrections use the added masses `added` of the mass matrix in waves.
+    #[must_use]
+    pub fn in_waves(mut calm: CalmWaterForces, sea: SeaForces, added: &Matrix6<f64>) -> Self {
+        calm.damping.heave_linear_n_s_m = 0.0;
+        calm.damping.pitch_linear_n_m_s = 0.0;
+        if let Some(m) = &mut calm.manoeuvring {
+            m.a11_kg = added[(0, 0)];
+            m.a22_kg = added[(1, 1)];
+            m.a26_kg_m = 0.5 * (added[(1, 5)] + added[(5, 1)]);
+        }
+        Self {
+            calm,
+            sea: Some(sea),
+        }
+    }
+}
+
+impl ForceModel for ShipForces {
+    fn evaluate(&self, state: &State, actuators: &Actuators, t_s: f64) -> Force6 {
+        match &self.sea {
+            None => self.calm.evaluate(state, actuators, t_s),
+            Some(sea) => {
+                self.calm.without_hydrostatics(state, actuators, t_s) + sea.force(state, t_s)
+            }
+        }
+    }
+
+    fn advance(&mut self, t_s: f64, state: &State) {
+        if let Some(sea) = &mut self.sea {
+            sea.advance(t_s, state);
+        }
+    }
+}
