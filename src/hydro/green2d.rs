@@ -42,7 +42,35 @@
 //! |z| ≥ 40, and the continued fraction e^z E₁(z) = 1/(z + 1 − 1/(z + 3 − 4/(z + 5 − …)))
 //! (modified Lentz) elsewhere: the region split of Zhang & Jin (1996, routine `E1Z`). The
 //! branch cut is the negative real axis; on it, an imaginary part +0 gives the limit from
-//! above, E₁(−x + i0) = −Ei(x) − iπ.
+//! above, E₁(−x + i0) = −Ei(x) − iπ. [`WaveTerms::reference`] builds F, f and e^q from
+//! it. It is accurate (1e−15 against mpmath, tests) but slow: the continued fraction
+//! takes tens of complex divisions near |z| = 5 and the series up to 160 terms near the
+//! negative real axis, where the section method puts most of its arguments.
+//!
+//! ## Fast evaluation
+//! [`WaveTerms::at`] (and [`WaveArgument`], which saves the logarithm and arctangent when
+//! q = K w is needed for one w at many wave numbers K) works on the closed second
+//! quadrant in three regions:
+//! - |q| < 1: the power series as above, with its degree read from a table of |q|²
+//!   (at most 18 terms).
+//! - 1 ≤ |q| < e^{4.7} ≈ 110: a table of Taylor expansions on a log-polar grid, cells
+//!   of 0.1 in ln|q| by π/32 in arg q (47 × 16 cells). A cell with centre q_c stores 15
+//!   Taylor coefficients of g(q) = e^q E₁(q) for arg q_c < 3π/4 and of
+//!   f(q) = e^q (E₁(q) + iπ) above (f = g + iπ e^q). Both are analytic in the disc
+//!   |q − q_c| < |q_c| except for the cut of g, which the choice keeps at ≥ 0.7 |q_c|
+//!   from the centre (f continues analytically across the negative real axis, where it
+//!   is real; g has no growing e^q near the imaginary axis). Every point of a cell lies
+//!   within 0.072 |q_c| of its centre, so the first omitted term is below 0.1¹⁵ of the
+//!   sum. The coefficients are computed once, on first use, by the trapezoidal rule on
+//!   the circle |q − q_c| = 0.15 |q_c| of the Cauchy integral, from 32 values of the
+//!   reference (aliasing error (0.15/0.7)³² ≈ 1e−21); evaluation is a degree-14
+//!   polynomial in q − q_c in four interleaved Horner chains, and F = f + ln q.
+//! - |q| ≥ 110: the asymptotic series with 16 terms (first omitted term 4e−20).
+//!
+//! Against the reference over 1e−8 ≤ |q| ≤ 1e4 (tests) f and F agree within 5e−14
+//! relative; the largest differences are where |f| ≪ |g|, and there the fast value is
+//! the closer of the two to mpmath (the reference forms f = g + iπ e^q with the
+//! cancellation).
 //!
 //! ## References
 //! - W. Frank, "Oscillation of cylinders in or below the free surface of deep fluids",
@@ -51,6 +79,9 @@
 //! - S. Zhang, J. Jin, *Computation of special functions*, Wiley 1996, §19.
 //! - M. Abramowitz, I. A. Stegun, *Handbook of mathematical functions*, 1964, 5.1.11,
 //!   5.1.22, 5.1.51.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+use std::sync::OnceLock;
 
 use rustfft::num_complex::Complex64;
 
@@ -226,9 +257,23 @@ pub struct WaveTerms {
 }
 
 impl WaveTerms {
-    /// Evaluate F, f and e^q at q.
+    /// Evaluate F, f and e^q at q, the fast way (module docs, "Fast evaluation"): the
+    /// power series for |q| < 1, the Taylor table for 1 ≤ |q| < e^{4.7} ≈ 110, the
+    /// asymptotic series beyond. Agrees with [`WaveTerms::reference`] to round-off
+    /// (tests). Arguments outside the closed second quadrant, or with Im q = −0, go to
+    /// the reference. For many q = K w with the same w, [`WaveArgument`] saves the
+    /// logarithm and the arctangent.
     #[must_use]
     pub fn at(q: Complex64) -> WaveTerms {
+        WaveArgument::new(q).terms(1.0, 0.0, q.exp())
+    }
+
+    /// Evaluate F, f and e^q at q from [`exp1_scaled`] (series, continued fraction,
+    /// asymptotic series: the region split of Zhang & Jin). Slower than
+    /// [`WaveTerms::at`]; the oracle that [`WaveTerms::at`] is built from and tested
+    /// against.
+    #[must_use]
+    pub fn reference(q: Complex64) -> WaveTerms {
         let i_pi = Complex64::new(0.0, std::f64::consts::PI);
         let exp = q.exp();
         if is_zero(q) {
@@ -258,6 +303,307 @@ impl WaveTerms {
             }
         }
     }
+}
+
+/// A complex distance w prepared for the wave terms at q = K w for many wave numbers
+/// K > 0: arg q = arg w and ln|q| = ln K + ln|w|, so that an evaluation needs neither a
+/// logarithm nor an arctangent, and the table sector is found once.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WaveArgument {
+    w: Complex64,
+    ln_abs_w: f64,
+    arg_w: f64,
+    /// The sector of arg w in the Taylor table; `None` sends every evaluation to
+    /// [`WaveTerms::reference`] (w = 0, non-finite, outside the closed second quadrant,
+    /// or Im w = −0).
+    sector: Option<usize>,
+}
+
+impl WaveArgument {
+    /// Prepare w (for the Green function of the module docs, w = −(z + ζ) + i|y − η| in
+    /// metres, and K the wave number in 1/m).
+    #[must_use]
+    pub fn new(w: Complex64) -> WaveArgument {
+        let r_sq = w.norm_sqr();
+        // `!(…)` also rejects NaN.
+        let in_quadrant = (w.re <= 0.0 && w.im >= 0.0) && !w.im.is_sign_negative();
+        if !in_quadrant || r_sq == 0.0 || !r_sq.is_finite() {
+            return WaveArgument {
+                w,
+                ln_abs_w: f64::NAN,
+                arg_w: f64::NAN,
+                sector: None,
+            };
+        }
+        let arg_w = w.im.atan2(w.re);
+        // arg ∈ [π/2, π]; the clamp puts arg = π (the cut, seen from above) in the last
+        // sector.
+        let sector = (((arg_w - FRAC_PI_2) / SECTOR_WIDTH) as usize).min(SECTORS - 1);
+        WaveArgument {
+            w,
+            ln_abs_w: 0.5 * r_sq.ln(),
+            arg_w,
+            sector: Some(sector),
+        }
+    }
+
+    /// The complex distance w.
+    #[must_use]
+    pub fn w(&self) -> Complex64 {
+        self.w
+    }
+
+    /// F, f and e^q at q = K w for K = `k_per_m` > 0, given `ln_k` = ln K and `exp` =
+    /// e^q (the caller computes it, often as a product of factors it shares between
+    /// many points; it is returned as given).
+    #[must_use]
+    pub fn terms(&self, k_per_m: f64, ln_k: f64, exp: Complex64) -> WaveTerms {
+        let q = self.w * k_per_m;
+        let Some(sector) = self.sector else {
+            return WaveTerms::reference(q);
+        };
+        let i_pi = Complex64::new(0.0, PI);
+        let ln_r = ln_k + self.ln_abs_w;
+        let ln_q = Complex64::new(ln_r, self.arg_w);
+        if ln_r < 0.0 {
+            // |q| < 1. As in the reference: E₁ + ln q = Ein − γ, no cancellation of the
+            // two logarithms near q = 0.
+            let ein = ein_unit_disc(q, q.norm_sqr());
+            let value = exp * (ein - EULER_GAMMA - ln_q + i_pi);
+            let antiderivative = exp * (ein - EULER_GAMMA + i_pi) + (1.0 - exp) * ln_q;
+            return WaveTerms {
+                antiderivative,
+                value,
+                exp,
+            };
+        }
+        let ring = (ln_r / RING_WIDTH) as usize;
+        let value = if ring < RINGS {
+            let cell = &wave_table().cells[ring * SECTORS + sector];
+            let taylor = polynomial_complex(&cell.coefficients, q - cell.centre);
+            if sector >= F_SECTORS_FROM {
+                taylor
+            } else {
+                taylor + i_pi * exp
+            }
+        } else {
+            scaled_e1_asymptotic_fixed(q) + i_pi * exp
+        };
+        WaveTerms {
+            antiderivative: value + ln_q,
+            value,
+            exp,
+        }
+    }
+}
+
+/// Buckets of |q|² ∈ [0, 1) for the degree of the power series in [`WaveTerms::at`].
+const SERIES_BUCKETS: usize = 16;
+
+/// The degree of the power series of Ein needed in each bucket of |q|² (the criterion of
+/// [`ein_series`] at the bucket's largest modulus): at most 18, for |q| → 1.
+const SERIES_DEGREE: [usize; SERIES_BUCKETS] = series_degrees();
+
+const fn series_degrees() -> [usize; SERIES_BUCKETS] {
+    let mut out = [0; SERIES_BUCKETS];
+    let mut bucket = 0;
+    while bucket < SERIES_BUCKETS {
+        // The first n with rⁿ⁻¹/(n·n!) ≤ TOLERANCE, i.e. (r²)ⁿ⁻¹ ≤ (TOLERANCE·n·n!)².
+        let r_sq = (bucket + 1) as f64 / SERIES_BUCKETS as f64;
+        let mut n = 1;
+        let mut r_sq_power = 1.0; // (r²)ⁿ⁻¹
+        let mut factorial = 1.0; // n!
+        loop {
+            let bound = TOLERANCE * n as f64 * factorial;
+            if r_sq_power <= bound * bound || n == EIN_TERMS {
+                break;
+            }
+            n += 1;
+            r_sq_power *= r_sq;
+            factorial *= n as f64;
+        }
+        out[bucket] = n;
+        bucket += 1;
+    }
+    out
+}
+
+/// Ein(z) for |z|² = `r_sq` < 1, with the degree of [`SERIES_DEGREE`].
+fn ein_unit_disc(z: Complex64, r_sq: f64) -> Complex64 {
+    let bucket = ((r_sq * SERIES_BUCKETS as f64) as usize).min(SERIES_BUCKETS - 1);
+    let degree = SERIES_DEGREE[bucket];
+    polynomial_real(&EIN_COEFFICIENTS[..degree], z) * z
+}
+
+/// Terms of the asymptotic series kept in [`scaled_e1_asymptotic_fixed`]: at |z| ≥ 110
+/// the first omitted term is 16!/110¹⁷ ≈ 4e−20 of the sum.
+const ASYMPTOTIC_TERMS: usize = 16;
+
+/// The coefficients (−1)ⁿ n! of the asymptotic series, n = 0 … [`ASYMPTOTIC_TERMS`] − 1
+/// (exact in f64: 15! < 2⁵³).
+const ASYMPTOTIC_COEFFICIENTS: [f64; ASYMPTOTIC_TERMS] = asymptotic_coefficients();
+
+const fn asymptotic_coefficients() -> [f64; ASYMPTOTIC_TERMS] {
+    let mut c = [0.0; ASYMPTOTIC_TERMS];
+    let mut factorial = 1.0;
+    let mut n = 0;
+    while n < ASYMPTOTIC_TERMS {
+        if n > 0 {
+            factorial *= n as f64;
+        }
+        c[n] = if n % 2 == 0 { factorial } else { -factorial };
+        n += 1;
+    }
+    c
+}
+
+/// e^z E₁(z) ≈ Σ_{n<16} (−1)ⁿ n!/z^{n+1}, for |z| ≥ e^{4.7} ≈ 110 (the fast path).
+fn scaled_e1_asymptotic_fixed(z: Complex64) -> Complex64 {
+    let inv = z.inv();
+    polynomial_real(&ASYMPTOTIC_COEFFICIENTS, inv) * inv
+}
+
+/// Σ cₙ zⁿ for real coefficients, as four interleaved Horner chains in z⁴ (the powers
+/// n ≡ 0, 1, 2, 3 mod 4), which cuts the dependency chain of the plain rule to a quarter:
+/// the evaluation is bound by the latency of the complex multiplications, not their
+/// number.
+fn polynomial_real(c: &[f64], z: Complex64) -> Complex64 {
+    let full = c.len() / 4 * 4;
+    let mut chains = [Complex64::new(0.0, 0.0); 4];
+    for (chain, &top) in chains.iter_mut().zip(&c[full..]) {
+        *chain = Complex64::new(top, 0.0);
+    }
+    let z_sq = z * z;
+    let z_4 = z_sq * z_sq;
+    for four in c[..full].chunks_exact(4).rev() {
+        for (chain, &coefficient) in chains.iter_mut().zip(four) {
+            *chain = *chain * z_4 + coefficient;
+        }
+    }
+    let [c0, c1, c2, c3] = chains;
+    (c0 + z * c1) + z_sq * (c2 + z * c3)
+}
+
+/// Σ cₙ zⁿ for complex coefficients, four interleaved Horner chains as
+/// [`polynomial_real`].
+fn polynomial_complex(c: &[Complex64], z: Complex64) -> Complex64 {
+    let full = c.len() / 4 * 4;
+    let mut chains = [Complex64::new(0.0, 0.0); 4];
+    for (chain, &top) in chains.iter_mut().zip(&c[full..]) {
+        *chain = top;
+    }
+    let z_sq = z * z;
+    let z_4 = z_sq * z_sq;
+    for four in c[..full].chunks_exact(4).rev() {
+        for (chain, &coefficient) in chains.iter_mut().zip(four) {
+            *chain = *chain * z_4 + coefficient;
+        }
+    }
+    let [c0, c1, c2, c3] = chains;
+    (c0 + z * c1) + z_sq * (c2 + z * c3)
+}
+
+/// Width of a ring of the Taylor table in ln|q|.
+const RING_WIDTH: f64 = 0.1;
+
+/// Rings of the table: 1 ≤ |q| < e^{RINGS·RING_WIDTH} = e^{4.7} ≈ 110.
+const RINGS: usize = 47;
+
+/// Sectors of the table over arg q ∈ [π/2, π].
+const SECTORS: usize = 16;
+
+/// Angular width of a sector, rad.
+const SECTOR_WIDTH: f64 = FRAC_PI_2 / SECTORS as f64;
+
+/// Sectors from this one on (arg q > 3π/4) hold the Taylor series of f, the others that
+/// of g = e^q E₁ (module docs).
+const F_SECTORS_FROM: usize = SECTORS / 2;
+
+/// Taylor terms per cell: the cell's farthest point is 0.072 |q_c| from its centre and
+/// the nearest singularity (q = 0, or the cut for g) at least 0.7 |q_c| away, so the
+/// first omitted term is below 0.1¹⁵ = 1e−15 of the sum (in practice 1e−17: tests).
+const TAYLOR_TERMS: usize = 15;
+
+/// Points of the trapezoidal rule on the Cauchy circle.
+const CAUCHY_POINTS: usize = 32;
+
+/// Radius of the Cauchy circle as a fraction of |q_c|: twice the cell's half diagonal
+/// (so that round-off in the samples is not amplified), a fifth of the distance to the
+/// nearest singularity (aliasing error (0.15/0.7)³² ≈ 1e−21).
+const CAUCHY_RADIUS: f64 = 0.15;
+
+/// One cell of the Taylor table.
+struct TaylorCell {
+    /// The expansion point q_c.
+    centre: Complex64,
+    /// cₙ of f(q) or g(q) = Σ cₙ (q − q_c)ⁿ, n = 0 … [`TAYLOR_TERMS`] − 1.
+    coefficients: [Complex64; TAYLOR_TERMS],
+}
+
+/// The Taylor table of [`WaveTerms::at`], ring by ring, sector by sector.
+struct WaveTable {
+    cells: Vec<TaylorCell>,
+}
+
+/// The table, built on first use (about 24 000 reference evaluations, a few ms) and
+/// read-only afterwards.
+fn wave_table() -> &'static WaveTable {
+    static TABLE: OnceLock<WaveTable> = OnceLock::new();
+    TABLE.get_or_init(WaveTable::build)
+}
+
+impl WaveTable {
+    fn build() -> WaveTable {
+        let mut cells = Vec::with_capacity(RINGS * SECTORS);
+        for ring in 0..RINGS {
+            let r_c = (RING_WIDTH * (ring as f64 + 0.5)).exp();
+            for sector in 0..SECTORS {
+                let arg_c = FRAC_PI_2 + SECTOR_WIDTH * (sector as f64 + 0.5);
+                let centre = Complex64::from_polar(r_c, arg_c);
+                let function: fn(Complex64) -> Complex64 = if sector >= F_SECTORS_FROM {
+                    wave_value_continued
+                } else {
+                    exp1_scaled
+                };
+                cells.push(TaylorCell {
+                    centre,
+                    coefficients: cauchy_coefficients(function, centre, CAUCHY_RADIUS * r_c),
+                });
+            }
+        }
+        WaveTable { cells }
+    }
+}
+
+/// f(q) = e^q (E₁(q) + iπ) from the reference, continued analytically across the
+/// negative real axis into Im q < 0 (there f = e^q (E₁(q) − iπ) = conj f(conj q)).
+fn wave_value_continued(q: Complex64) -> Complex64 {
+    if q.im.is_sign_negative() {
+        WaveTerms::reference(q.conj()).value.conj()
+    } else {
+        WaveTerms::reference(q).value
+    }
+}
+
+/// Taylor coefficients cₙ = (1/2πi) ∮ h(q)/(q − q_c)ⁿ⁺¹ dq of a function analytic in
+/// the disc |q − q_c| ≤ `radius`, by the trapezoidal rule on the circle (exact up to the
+/// aliasing of c_{n+M} radius^M, M = [`CAUCHY_POINTS`]).
+fn cauchy_coefficients(
+    function: fn(Complex64) -> Complex64,
+    centre: Complex64,
+    radius: f64,
+) -> [Complex64; TAYLOR_TERMS] {
+    let step = 2.0 * PI / CAUCHY_POINTS as f64;
+    let samples: [Complex64; CAUCHY_POINTS] =
+        std::array::from_fn(|k| function(centre + Complex64::from_polar(radius, step * k as f64)));
+    std::array::from_fn(|n| {
+        let sum: Complex64 = samples
+            .iter()
+            .enumerate()
+            .map(|(k, &v)| v * Complex64::from_polar(1.0, -step * ((n * k) % CAUCHY_POINTS) as f64))
+            .sum();
+        sum / (CAUCHY_POINTS as f64 * radius.powi(n as i32))
+    })
 }
 
 /// The Green function of the module docs and its gradient with respect to the field
@@ -429,6 +775,125 @@ mod tests {
         assert_relative_eq!(at0.re, -EULER_GAMMA, epsilon = 1e-15);
         let near0 = WaveTerms::at(c(-1e-12, 1e-12)).antiderivative;
         assert_close(near0, at0, 1e-9);
+    }
+
+    /// The fast evaluation ([`WaveTerms::at`]: series, Taylor table, asymptotic series)
+    /// against the reference ([`WaveTerms::reference`], validated above against mpmath)
+    /// over the closed second quadrant, 1e−8 ≤ |q| ≤ 1e4. That holds every argument the
+    /// section method forms: q = K w with K = ω²/g from 2.5e−4 /m (0.05 rad/s, the
+    /// lowest default strip frequency) to a few per metre, and |w| from the shortest
+    /// segments' centimetres to twice the beam plus twice the draught (≈ 60 m for the
+    /// RoPax), i.e. |q| from ≈ 1e−6 to a few hundred. A log-polar grid of 1201 × 181
+    /// points with both edges exact (Im q = +0 is the cut seen from above, where the
+    /// split points lie), plus points just inside and outside every ring and sector
+    /// boundary of the table and of the series and asymptotic regions. F is compared
+    /// relative to |f| + |ln q|, the round-off scale of F = f + ln q (F itself passes
+    /// through zero). Bound 1e−13 relative (2.5e−14 measured), against a method whose
+    /// discretisation error is of order 1 % (the published comparisons above).
+    #[test]
+    fn val_wave_terms_fast_against_reference() {
+        let mut points = Vec::new();
+        let edge = |r: f64, arg: f64| {
+            if arg >= PI {
+                c(-r, 0.0)
+            } else if arg <= FRAC_PI_2 {
+                c(0.0, r)
+            } else {
+                Complex64::from_polar(r, arg)
+            }
+        };
+        for i in 0..=1200 {
+            let r = 10f64.powf(-8.0 + 12.0 * f64::from(i) / 1200.0);
+            for j in 0..=180 {
+                points.push(edge(r, FRAC_PI_2 * (1.0 + f64::from(j) / 180.0)));
+            }
+        }
+        for ring in 0..=RINGS {
+            let r = (RING_WIDTH * ring as f64).exp();
+            for sector in 0..=SECTORS {
+                let arg = FRAC_PI_2 + SECTOR_WIDTH * sector as f64;
+                for (dr, da) in [
+                    (-1e-12, -1e-12),
+                    (1e-12, 1e-12),
+                    (-1e-12, 1e-12),
+                    (1e-12, -1e-12),
+                ] {
+                    points.push(edge(r * (1.0 + dr), arg + da));
+                }
+            }
+        }
+        let mut worst = [0.0f64; 3];
+        let mut at_worst = [c(0.0, 0.0); 3];
+        for &q in &points {
+            let fast = WaveTerms::at(q);
+            let reference = WaveTerms::reference(q);
+            let errors = [
+                (fast.value - reference.value).norm() / reference.value.norm(),
+                (fast.antiderivative - reference.antiderivative).norm()
+                    / (reference.value.norm() + q.ln().norm()),
+                (fast.exp - reference.exp).norm() / reference.exp.norm(),
+            ];
+            for k in 0..3 {
+                if errors[k] > worst[k] {
+                    worst[k] = errors[k];
+                    at_worst[k] = q;
+                }
+            }
+        }
+        eprintln!(
+            "{} points: worst relative error f {:.2e} at {}, F {:.2e} at {}, e^q {:.2e}",
+            points.len(),
+            worst[0],
+            at_worst[0],
+            worst[1],
+            at_worst[1],
+            worst[2]
+        );
+        for w in worst {
+            assert!(w < 1e-13, "{worst:?} at {at_worst:?}");
+        }
+    }
+
+    /// The prepared argument at q = K w, with ln K and e^q supplied, equals the direct
+    /// evaluation at q for wave numbers that carry one w through the series, the table
+    /// and the asymptotic regions (ln|q| = ln K + ln|w| instead of ln|K w| moves only the
+    /// last bits).
+    #[test]
+    fn inv_prepared_argument_matches_direct_evaluation() {
+        let mut worst: f64 = 0.0;
+        for &w in &[
+            c(-3.7, 11.2),
+            c(-12.2, 0.0),
+            c(0.0, 24.0),
+            c(-6.1, 3.05),
+            c(-0.4, 0.02),
+        ] {
+            let prepared = WaveArgument::new(w);
+            assert_eq!(prepared.w(), w);
+            for i in 0..=120 {
+                let k = 10f64.powf(-4.0 + 7.0 * f64::from(i) / 120.0);
+                let q = w * k;
+                let got = prepared.terms(k, k.ln(), q.exp());
+                let want = WaveTerms::at(q);
+                let value = (got.value - want.value).norm() / want.value.norm();
+                let antiderivative = (got.antiderivative - want.antiderivative).norm()
+                    / (want.value.norm() + q.ln().norm());
+                worst = worst.max(value).max(antiderivative);
+                assert!(
+                    value < 1e-13 && antiderivative < 1e-13,
+                    "w {w} K {k}: {got:?} vs {want:?}"
+                );
+            }
+        }
+        eprintln!("prepared vs direct: worst relative difference {worst:.1e}");
+        // Outside the closed second quadrant both fall back to the reference.
+        let outside = c(1.0, 2.0);
+        assert_eq!(
+            WaveArgument::new(outside).terms(1.0, 0.0, outside.exp()),
+            WaveTerms::reference(outside)
+        );
+        let below = c(-2.0, -0.0);
+        assert_eq!(WaveTerms::at(below), WaveTerms::reference(below));
     }
 
     /// G is harmonic, satisfies ∂G/∂z + KG = 0 on z = 0, is symmetric in its two points
