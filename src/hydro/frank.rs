@@ -37,8 +37,31 @@
 //! from E₁ at the segment ends (see the module docs of [`super::green2d`]), so that no
 //! quadrature error or near-singular Gauss rule enters. The pressure integral uses the
 //! potential at the midpoints (Frank's rule). Everything that does not depend on ω (the
-//! geometry, the Rankine influence matrices, the complex distances whose product with K
-//! is the argument of E₁) is computed once in [`FrankSection::new`].
+//! geometry, the Rankine influence matrices, the complex distances w whose product with
+//! K is the argument q of E₁, with ln|w| and arg w) is computed once in
+//! [`FrankSection::new`].
+//!
+//! The work of one frequency is then, for a section of n unknowns (hull and lid
+//! segments) and about 2n nodes, some 2n² wave terms (F, f and e^q at each (field
+//! point, node) pair) and two complex n × n solutions. The wave terms come from the
+//! fast evaluation of [`super::green2d`] (series, Taylor table, asymptotic series;
+//! module docs there), equal within 1e−13 to the series and continued fraction it is
+//! built from. Their e^q is a product of a field-point factor e^{−Kz} e^{±iKy} and a
+//! node factor e^{−Kζ} e^{∓iKη}, so a frequency needs one complex exponential per point
+//! and node rather than per pair; exact repeats of w within a field point (the keel and
+//! the lid centre are their own mirrors, the waterline corner is both a hull and a lid
+//! node) are evaluated once; the terms are made one field point at a time, while its
+//! row of the influence matrices is filled. The systems are solved by Gaussian
+//! elimination with partial pivoting on split real and imaginary rows (nalgebra's
+//! pivoting rule, in vectorisable loops). On 40 RoPax stations of 24 hull segments and
+//! the lid at 100 frequencies on one thread (criterion bench
+//! `frank_40_stations_100_frequencies_one_thread`) this takes about 2.0 s of CPU time
+//! (2.4 s wall on the shared 2-core machine), against 9.1 s wall for evaluating E₁ per
+//! pair by the reference and solving with nalgebra's LU. The coefficients agree with
+//! that computation within 1e−12 of each matrix's largest entry from 0.05 to 9 rad/s
+//! (1.8e−13 measured, at the lowest frequency; test
+//! `regress_fast_solver_reproduces_the_reference_solver`): round-off, which the
+//! closed-form wave integral (e^{q_b} − e^{q_a})/K amplifies as K → 0.
 //!
 //! ## Irregular frequencies
 //! A source distribution fails at the eigenfrequencies of the interior Dirichlet problem
@@ -92,7 +115,7 @@
 use nalgebra::{DMatrix, Matrix3};
 use rustfft::num_complex::Complex64;
 
-use super::green2d::WaveTerms;
+use super::green2d::{WaveArgument, WaveTerms};
 use crate::frames::Dof;
 use crate::hull::Section;
 use crate::units::{G_M_S2, RHO_SEA_KG_M3};
@@ -654,8 +677,9 @@ fn log_integral(p: [f64; 2], a: [f64; 2], b: [f64; 2], on_segment: bool) -> (f64
 }
 
 /// What the wave part of one (field point, source segment) pair needs at a frequency:
-/// indices into the field point's list of complex distances, and the segment's direction
-/// factors for its one or two pieces (split where the segment crosses the field point's y).
+/// indices into the section's list of wave points (the field point's complex distances to
+/// the segment's ends and split point), and the segment's direction factors for its one
+/// or two pieces (split where the segment crosses the field point's y).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct WaveLink {
     start: usize,
@@ -664,21 +688,23 @@ struct WaveLink {
     split: Option<usize>,
     /// conj(c) = −(t_ζ − iσ t_η) of the first and the last piece.
     c_bar: [Complex64; 2],
-    /// iσ n_y − n_z of the first and the last piece (field-point derivative factor).
-    d: [Complex64; 2],
+    /// d c̄ of the first and the last piece, with d = iσ n_y − n_z the field-point
+    /// derivative factor.
+    d_c_bar: [Complex64; 2],
 }
 
 /// The precomputed interaction of one field point with one source segment and its port
 /// mirror.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Interaction {
-    /// ∫ ln r₁ ds, ∫ ln r₂ ds over the starboard segment and over its mirror
-    /// `[starboard, port]`.
-    ln_r1: [f64; 2],
-    ln_r2: [f64; 2],
-    /// Their normal derivatives at the field point.
-    dn_ln_r1: [f64; 2],
-    dn_ln_r2: [f64; 2],
+    /// ∫ (ln r₁ − ln r₂) ds over the starboard segment and over its mirror
+    /// `[starboard, port]` (the Rankine part of G, and G at ω → ∞).
+    rankine: [f64; 2],
+    /// ∫ (ln r₁ + ln r₂) ds, the Green function of a rigid free surface (ω → 0).
+    rigid: [f64; 2],
+    /// The normal derivatives of the two at the field point.
+    dn_rankine: [f64; 2],
+    dn_rigid: [f64; 2],
     wave: [WaveLink; 2],
 }
 
@@ -688,9 +714,16 @@ pub struct FrankSection {
     options: FrankOptions,
     body: Vec<Segment>,
     lid: Vec<Segment>,
-    /// Per field point (body midpoints, then lid midpoints): the complex distances
-    /// w = −(z + ζ) + i|y − η| to the source nodes and split points (q = K w).
-    distances: Vec<Vec<Complex64>>,
+    /// For every field point (body midpoints, then lid midpoints) the complex distances
+    /// w = −(z + ζ) + i|y − η| to the source nodes and split points (q = K w), without
+    /// the exact repeats within a field point (the keel and the lid centre are their own
+    /// mirrors, the waterline corner is a hull and a lid node).
+    wave_points: Vec<WavePoint>,
+    /// Field point i owns `wave_points[wave_rows[i]..wave_rows[i + 1]]`; the indices in
+    /// its [`WaveLink`]s count from `wave_rows[i]`.
+    wave_rows: Vec<usize>,
+    /// What the e^q factors of the wave points are made of.
+    exp_sources: ExpSources,
     /// `[field][source]`, sources = body segments then lid segments.
     interactions: Vec<Vec<Interaction>>,
 }
@@ -716,7 +749,7 @@ impl Symmetry {
 /// The influence matrices of one symmetry class.
 struct Influence {
     /// Normal velocity (body rows) and lid-condition rows, per unit source strength.
-    dn: DMatrix<Complex64>,
+    dn: SplitMatrix,
     /// Potential at the body midpoints.
     phi: DMatrix<Complex64>,
 }
@@ -780,7 +813,9 @@ impl FrankSection {
             options,
             body,
             lid,
-            distances: Vec::new(),
+            wave_points: Vec::new(),
+            wave_rows: Vec::new(),
+            exp_sources: ExpSources::default(),
             interactions: Vec::new(),
         };
         section.precompute();
@@ -810,13 +845,36 @@ impl FrankSection {
         nodes_stbd.extend(self.lid.last().map(|s| s.b));
         let n_nodes = nodes_stbd.len();
         let node_of = |j: usize| -> usize { if j < n_body { j } else { j + 1 } };
-        let mut distances = Vec::with_capacity(sources.len());
+        let mut points = WavePointsBuilder {
+            points: Vec::new(),
+            row_start: 0,
+            split_depths: Vec::new(),
+            split_factor_start: 1 + 2 * sources.len() + 2 * n_nodes,
+        };
+        let mut wave_rows = Vec::with_capacity(sources.len() + 1);
         let mut interactions = Vec::with_capacity(sources.len());
         for (i, f) in sources.iter().enumerate() {
             let p = f.mid;
-            let dist = |s: [f64; 2]| Complex64::new(-(p[1] + s[1]), (p[0] - s[0]).abs());
-            let mut w: Vec<Complex64> = nodes_stbd.iter().map(|&s| dist(s)).collect();
-            w.extend(nodes_stbd.iter().map(|&s| dist([-s[0], s[1]])));
+            points.row_start = points.points.len();
+            wave_rows.push(points.row_start);
+            // The wave point of each node, starboard then port.
+            let node_point: Vec<usize> = (0..2 * n_nodes)
+                .map(|k| {
+                    let (node, port) = (k % n_nodes, k >= n_nodes);
+                    let [eta_stbd, zeta] = nodes_stbd[node];
+                    let eta = if port { -eta_stbd } else { eta_stbd };
+                    let w = Complex64::new(-(p[1] + zeta), (p[0] - eta).abs());
+                    // e^{iK|y − η|} = e^{iσKy} e^{−iσKη}, σ = sign(y − η); the port node's
+                    // factor is the starboard node's with −σ.
+                    let field_plus = p[0] >= eta;
+                    let node_plus = field_plus != port;
+                    let exp_factors = [
+                        1 + 2 * i + usize::from(!field_plus),
+                        1 + 2 * sources.len() + 2 * node + usize::from(!node_plus),
+                    ];
+                    points.push_unique(w, exp_factors)
+                })
+                .collect();
             let mut row = Vec::with_capacity(sources.len());
             for (j, s) in sources.iter().enumerate() {
                 let is_body_source = j < n_body;
@@ -829,7 +887,7 @@ impl FrankSection {
                     end: 0,
                     split: None,
                     c_bar: [Complex64::new(0.0, 0.0); 2],
-                    d: [Complex64::new(0.0, 0.0); 2],
+                    d_c_bar: [Complex64::new(0.0, 0.0); 2],
                 }; 2];
                 for (side, seg) in [*s, s.port()].iter().enumerate() {
                     if is_body_source {
@@ -844,20 +902,27 @@ impl FrankSection {
                         dn_ln_r2[side] = g2[0] * f.n[0] + g2[1] * f.n[1];
                     }
                     let start = node_of(j) + side * n_nodes;
-                    wave[side] = wave_link(p, f.n, seg, [start, start + 1], &mut w);
+                    let ends = [node_point[start], node_point[start + 1]];
+                    wave[side] = wave_link(p, f.n, seg, ends, &mut points);
                 }
                 row.push(Interaction {
-                    ln_r1,
-                    ln_r2,
-                    dn_ln_r1,
-                    dn_ln_r2,
+                    rankine: [ln_r1[0] - ln_r2[0], ln_r1[1] - ln_r2[1]],
+                    rigid: [ln_r1[0] + ln_r2[0], ln_r1[1] + ln_r2[1]],
+                    dn_rankine: [dn_ln_r1[0] - dn_ln_r2[0], dn_ln_r1[1] - dn_ln_r2[1]],
+                    dn_rigid: [dn_ln_r1[0] + dn_ln_r2[0], dn_ln_r1[1] + dn_ln_r2[1]],
                     wave,
                 });
             }
-            distances.push(w);
             interactions.push(row);
         }
-        self.distances = distances;
+        self.exp_sources = ExpSources {
+            fields: sources.iter().map(|f| f.mid).collect(),
+            nodes: nodes_stbd,
+            split_depths: points.split_depths,
+        };
+        wave_rows.push(points.points.len());
+        self.wave_points = points.points;
+        self.wave_rows = wave_rows;
         self.interactions = interactions;
     }
 
@@ -926,9 +991,9 @@ impl FrankSection {
 
     /// Assemble the influence matrices of both symmetry classes: normal-velocity rows
     /// (`dn`, body then lid) and potential rows for the body midpoints (`phi`), as
-    /// `[symmetric, antisymmetric]`.
-    #[allow(clippy::needless_range_loop)] // (i, j) index four arrays at once
-    fn assemble(&self, kernel: Kernel, terms: &[Vec<WaveTerms>]) -> [Influence; 2] {
+    /// `[symmetric, antisymmetric]`. At a finite frequency the wave terms of each field
+    /// point are evaluated just before its row.
+    fn assemble(&self, kernel: Kernel) -> [Influence; 2] {
         let use_lid = matches!(kernel, Kernel::Wave(_));
         let n_body = self.body.len();
         let n = if use_lid {
@@ -940,63 +1005,94 @@ impl FrankSection {
             Kernel::Wave(k) => Complex64::new(k, -k * LID_DAMPING),
             _ => Complex64::new(0.0, 0.0),
         };
-        let mut out = [
-            Influence {
-                dn: DMatrix::zeros(n, n),
-                phi: DMatrix::zeros(n_body, n),
-            },
-            Influence {
-                dn: DMatrix::zeros(n, n),
-                phi: DMatrix::zeros(n_body, n),
-            },
+        let mut dn = [SplitMatrix::zeros(n), SplitMatrix::zeros(n)];
+        // The potentials row by row, turned into nalgebra's column-major matrices at the
+        // end.
+        let mut phi_rows = [
+            vec![Complex64::new(0.0, 0.0); n_body * n],
+            vec![Complex64::new(0.0, 0.0); n_body * n],
         ];
-        for i in 0..n {
-            for j in 0..n {
-                let it = &self.interactions[i][j];
-                let mut value = [Complex64::new(0.0, 0.0); 2];
-                let mut deriv = [Complex64::new(0.0, 0.0); 2];
-                for side in 0..2 {
-                    let (v, d) = match kernel {
-                        Kernel::Wave(k) => {
-                            let (wv, wd) = wave_integral(&it.wave[side], &terms[i], k);
-                            (
-                                wv + (it.ln_r1[side] - it.ln_r2[side]),
-                                wd + (it.dn_ln_r1[side] - it.dn_ln_r2[side]),
-                            )
-                        }
-                        Kernel::Infinite => (
-                            Complex64::new(it.ln_r1[side] - it.ln_r2[side], 0.0),
-                            Complex64::new(it.dn_ln_r1[side] - it.dn_ln_r2[side], 0.0),
-                        ),
-                        Kernel::Zero => (
-                            Complex64::new(it.ln_r1[side] + it.ln_r2[side], 0.0),
-                            Complex64::new(it.dn_ln_r1[side] + it.dn_ln_r2[side], 0.0),
-                        ),
-                    };
-                    value[side] = v;
-                    deriv[side] = d;
-                }
+        // The wave terms of one field point at a time (E₁, the bulk of the work of a
+        // frequency): a few kB that stay in the cache while its row is filled.
+        let exp_factors = match kernel {
+            Kernel::Wave(k) => self.exp_sources.factors(k),
+            _ => Vec::new(),
+        };
+        let longest_row = self.wave_rows.windows(2).map(|w| w[1] - w[0]).max();
+        let mut terms: Vec<WaveTerms> = Vec::with_capacity(longest_row.unwrap_or(0));
+        let ln_k = match kernel {
+            Kernel::Wave(k) => k.ln(),
+            _ => f64::NAN,
+        };
+        let real = |x: f64| Complex64::new(x, 0.0);
+        for (i, row) in self.interactions[..n].iter().enumerate() {
+            if let Kernel::Wave(k) = kernel {
+                terms.clear();
+                terms.extend(
+                    self.wave_points[self.wave_rows[i]..self.wave_rows[i + 1]]
+                        .iter()
+                        .map(|p| {
+                            let exp = exp_factors[p.exp_factors[0]] * exp_factors[p.exp_factors[1]];
+                            p.argument.terms(k, ln_k, exp)
+                        }),
+                );
+            }
+            let body_row = i < n_body;
+            for (j, it) in row[..n].iter().enumerate() {
+                // [starboard, port] potential and normal derivative per unit strength.
+                let (value, deriv) = match kernel {
+                    Kernel::Wave(k) => {
+                        let (v0, d0) = wave_integral(&it.wave[0], &terms, 1.0 / k);
+                        let (v1, d1) = wave_integral(&it.wave[1], &terms, 1.0 / k);
+                        (
+                            [v0 + it.rankine[0], v1 + it.rankine[1]],
+                            [d0 + it.dn_rankine[0], d1 + it.dn_rankine[1]],
+                        )
+                    }
+                    Kernel::Infinite => (
+                        [real(it.rankine[0]), real(it.rankine[1])],
+                        [real(it.dn_rankine[0]), real(it.dn_rankine[1])],
+                    ),
+                    Kernel::Zero => (
+                        [real(it.rigid[0]), real(it.rigid[1])],
+                        [real(it.dn_rigid[0]), real(it.dn_rigid[1])],
+                    ),
+                };
                 // The jump of the normal derivative on the fluid side.
-                let jump = if i == j && i < n_body {
+                let jump = if i == j && body_row {
                     std::f64::consts::PI
                 } else {
                     0.0
                 };
-                for (class, sign) in out.iter_mut().zip([1.0, -1.0]) {
+                for ((class_dn, class_phi), sign) in
+                    dn.iter_mut().zip(phi_rows.iter_mut()).zip([1.0, -1.0])
+                {
                     let d = deriv[0] + deriv[1] * sign + jump;
-                    class.dn[(i, j)] = if i < n_body {
+                    let potential = value[0] + value[1] * sign;
+                    let entry = if body_row {
+                        class_phi[i * n + j] = potential;
                         d
                     } else {
                         // Lid rows: (∂/∂z + K − iα) φ = 0.
-                        d + (value[0] + value[1] * sign) * lid_impedance
+                        d + potential * lid_impedance
                     };
-                    if i < n_body {
-                        class.phi[(i, j)] = value[0] + value[1] * sign;
-                    }
+                    class_dn.re[i * n + j] = entry.re;
+                    class_dn.im[i * n + j] = entry.im;
                 }
             }
         }
-        out
+        let [dn_symmetric, dn_antisymmetric] = dn;
+        let [phi_symmetric, phi_antisymmetric] = phi_rows;
+        [
+            Influence {
+                dn: dn_symmetric,
+                phi: DMatrix::from_row_slice(n_body, n, &phi_symmetric),
+            },
+            Influence {
+                dn: dn_antisymmetric,
+                phi: DMatrix::from_row_slice(n_body, n, &phi_antisymmetric),
+            },
+        ]
     }
 
     fn solve(&self, kernel: Kernel, omega_rad_s: f64) -> Result<SectionCoefficients, FrankError> {
@@ -1009,14 +1105,6 @@ impl FrankSection {
         kernel: Kernel,
         omega_rad_s: f64,
     ) -> Result<(SectionCoefficients, SectionPotentials), FrankError> {
-        let terms: Vec<Vec<WaveTerms>> = match kernel {
-            Kernel::Wave(k) => self
-                .distances
-                .iter()
-                .map(|row| row.iter().map(|&w| WaveTerms::at(w * k)).collect())
-                .collect(),
-            _ => Vec::new(),
-        };
         let rho = self.options.rho_kg_m3;
         let mut added_mass = Matrix3::zeros();
         let mut damping = Matrix3::zeros();
@@ -1026,7 +1114,7 @@ impl FrankSection {
             Kernel::Zero => &[Symmetry::Antisymmetric],
             _ => &[Symmetry::Symmetric, Symmetry::Antisymmetric],
         };
-        let [symmetric, antisymmetric] = self.assemble(kernel, &terms);
+        let [symmetric, antisymmetric] = self.assemble(kernel);
         for &symmetry in classes {
             let Influence { dn, phi } = match symmetry {
                 Symmetry::Symmetric => &symmetric,
@@ -1044,11 +1132,7 @@ impl FrankSection {
                     rhs[(i, c)] = Complex64::new(normal(seg, mode), 0.0);
                 }
             }
-            let sigma = dn
-                .clone()
-                .lu()
-                .solve(&rhs)
-                .ok_or(FrankError::Singular { omega_rad_s })?;
+            let sigma = lu_solve(dn, &rhs).ok_or(FrankError::Singular { omega_rad_s })?;
             let potentials = phi * &sigma;
             for (c, &mode) in modes.iter().enumerate() {
                 mode_potentials[mode as usize] = potentials.column(c).iter().copied().collect();
@@ -1092,29 +1176,40 @@ impl FrankSection {
     }
 
     /// A of φ → A e^{−Kz} e^{−iKy} (y → +∞): 2πi Σ σ_j ∫ e^{−Kζ} (e^{iKη} ± e^{−iKη}) ds
-    /// over the body and lid segments.
+    /// over the body and lid segments. The port integral is the complex conjugate of the
+    /// starboard one, and consecutive segments share their end values of e^{K(−ζ + iη)}.
     fn far_field_amplitude(&self, k: f64, symmetry: Symmetry, sigma: &[Complex64]) -> Complex64 {
         let sign = symmetry.port_sign();
+        let node_exp = |p: [f64; 2]| Complex64::new(-k * p[1], k * p[0]).exp();
+        let same_point = |p: [f64; 2], q: [f64; 2]| {
+            p[0].to_bits() == q[0].to_bits() && p[1].to_bits() == q[1].to_bits()
+        };
+        let mut previous_end: Option<([f64; 2], Complex64)> = None;
         let integral: Complex64 = self
             .body
             .iter()
             .chain(&self.lid)
             .zip(sigma)
             .map(|(seg, &s)| {
-                let port = seg.port();
-                s * (exp_integral(seg, k) + exp_integral(&port, k) * sign)
+                let start = match previous_end {
+                    Some((p, e)) if same_point(p, seg.a) => e,
+                    _ => node_exp(seg.a),
+                };
+                let end = node_exp(seg.b);
+                previous_end = Some((seg.b, end));
+                let starboard = exp_integral(seg, k, start, end);
+                s * (starboard + starboard.conj() * sign)
             })
             .sum();
         Complex64::new(0.0, 2.0 * std::f64::consts::PI) * integral
     }
 }
 
-/// ∫ e^{K(−ζ + iη)} ds over a straight segment, in closed form.
-fn exp_integral(seg: &Segment, k: f64) -> Complex64 {
-    let ka = Complex64::new(-k * seg.a[1], k * seg.a[0]);
-    let kb = Complex64::new(-k * seg.b[1], k * seg.b[0]);
+/// ∫ e^{K(−ζ + iη)} ds over a straight segment, in closed form from the integrand at its
+/// ends `start` = e^{K(−ζ_a + iη_a)} and `end` = e^{K(−ζ_b + iη_b)}.
+fn exp_integral(seg: &Segment, k: f64, start: Complex64, end: Complex64) -> Complex64 {
     let beta = Complex64::new(-k * seg.t[1], k * seg.t[0]);
-    (kb.exp() - ka.exp()) / beta
+    (end - start) / beta
 }
 
 /// The generalised normal of a mode at a segment midpoint, roll about the waterline.
@@ -1126,20 +1221,116 @@ fn normal(seg: &Segment, mode: SectionMode) -> f64 {
     }
 }
 
+/// One complex distance w of a field point (q = K w) and where its e^q comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct WavePoint {
+    argument: WaveArgument,
+    /// e^q is the product of these two entries of [`ExpSources::factors`].
+    exp_factors: [usize; 2],
+}
+
+/// The frequency-independent inputs of the table of e^q factors. For a node (η, ζ) seen
+/// from a field point (y, z), e^q = e^{−K(z + ζ)} e^{iK|y − η|} = [e^{−Kz} e^{iσKy}] ×
+/// [e^{−Kζ} e^{−iσKη}], σ = sign(y − η): a field factor times a node factor, so that a
+/// frequency costs one complex exponential per field point and per node instead of one
+/// per pair. A split point (η = y) has the real e^{−K(z + ζ)}.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct ExpSources {
+    /// The field points (y, z).
+    fields: Vec<[f64; 2]>,
+    /// The starboard source nodes (η, ζ) (a port node is the starboard one with −σ).
+    nodes: Vec<[f64; 2]>,
+    /// z + ζ of each split point.
+    split_depths: Vec<f64>,
+}
+
+impl ExpSources {
+    /// The factors at wave number `k_per_m`: [1; for each field point σ = +1, −1; for
+    /// each node σ = +1, −1; for each split point].
+    fn factors(&self, k_per_m: f64) -> Vec<Complex64> {
+        let k = k_per_m;
+        let mut out = Vec::with_capacity(
+            1 + 2 * (self.fields.len() + self.nodes.len()) + self.split_depths.len(),
+        );
+        out.push(Complex64::new(1.0, 0.0));
+        for &[y, z] in &self.fields {
+            let decay = (-k * z).exp();
+            let (sin, cos) = (k * y).sin_cos();
+            out.push(Complex64::new(decay * cos, decay * sin));
+            out.push(Complex64::new(decay * cos, -decay * sin));
+        }
+        for &[eta, zeta] in &self.nodes {
+            let decay = (-k * zeta).exp();
+            let (sin, cos) = (k * eta).sin_cos();
+            out.push(Complex64::new(decay * cos, -decay * sin));
+            out.push(Complex64::new(decay * cos, decay * sin));
+        }
+        out.extend(
+            self.split_depths
+                .iter()
+                .map(|&depth| Complex64::new((-k * depth).exp(), 0.0)),
+        );
+        out
+    }
+}
+
+/// The wave points of a section while they are being set up.
+struct WavePointsBuilder {
+    points: Vec<WavePoint>,
+    /// The first point of the current field point.
+    row_start: usize,
+    split_depths: Vec<f64>,
+    /// Index of the first split factor in [`ExpSources::factors`].
+    split_factor_start: usize,
+}
+
+impl WavePointsBuilder {
+    /// The index (from the current field point's first) of the wave point with distance
+    /// `w` among those of the current field point, added if it is not there yet (bitwise
+    /// comparison: only exact repeats are shared, so the results do not change).
+    fn push_unique(&mut self, w: Complex64, exp_factors: [usize; 2]) -> usize {
+        let same = |p: &WavePoint| {
+            let v = p.argument.w();
+            v.re.to_bits() == w.re.to_bits() && v.im.to_bits() == w.im.to_bits()
+        };
+        match self.points[self.row_start..].iter().position(same) {
+            Some(k) => k,
+            None => {
+                self.points.push(WavePoint {
+                    argument: WaveArgument::new(w),
+                    exp_factors,
+                });
+                self.points.len() - 1 - self.row_start
+            }
+        }
+    }
+
+    /// A split point at depth sum z + ζ = `depth_m` (w = −(z + ζ) + i0).
+    fn push_split(&mut self, depth_m: f64) -> usize {
+        let factor = self.split_factor_start + self.split_depths.len();
+        self.split_depths.push(depth_m);
+        self.points.push(WavePoint {
+            argument: WaveArgument::new(Complex64::new(-depth_m, 0.0)),
+            exp_factors: [0, factor],
+        });
+        self.points.len() - 1 - self.row_start
+    }
+}
+
 /// Set up the wave-part integration of `seg` seen from field point `p` (derivative along
-/// `dir`); `ends` are the indices of its end nodes in `w`, to which the split point (if
-/// any) is appended.
+/// `dir`); `ends` are the indices of the wave points of its end nodes, to which the split
+/// point (if any) is added.
 fn wave_link(
     p: [f64; 2],
     dir: [f64; 2],
     seg: &Segment,
     ends: [usize; 2],
-    w: &mut Vec<Complex64>,
+    points: &mut WavePointsBuilder,
 ) -> WaveLink {
     let factors = |sigma: f64| {
         let c_bar = Complex64::new(-seg.t[1], sigma * seg.t[0]);
         let d = Complex64::new(-dir[1], sigma * dir[0]);
-        (c_bar, d)
+        (c_bar, d * c_bar)
     };
     let xa = p[0] - seg.a[0];
     let xb = p[0] - seg.b[0];
@@ -1148,8 +1339,7 @@ fn wave_link(
         // The segment crosses y = y_P: split it there.
         let s = xa / (xa - xb);
         let zeta = seg.a[1] + s * (seg.b[1] - seg.a[1]);
-        let split = w.len();
-        w.push(Complex64::new(-(p[1] + zeta), 0.0));
+        let split = points.push_split(p[1] + zeta);
         let (c0, d0) = factors(xa.signum());
         let (c1, d1) = factors(xb.signum());
         WaveLink {
@@ -1157,7 +1347,7 @@ fn wave_link(
             end,
             split: Some(split),
             c_bar: [c0, c1],
-            d: [d0, d1],
+            d_c_bar: [d0, d1],
         }
     } else {
         // One sign on the whole segment (an end on y = y_P takes the other end's sign).
@@ -1168,38 +1358,146 @@ fn wave_link(
             end,
             split: None,
             c_bar: [c, c],
-            d: [d, d],
+            d_c_bar: [d, d],
         }
     }
 }
 
 /// The wave part of ∫ G ds and of ∫ ∂G/∂n ds over one segment, as time-harmonic complex
-/// numbers (real part: −2 Re f terms; imaginary part: the standing-wave term).
-fn wave_integral(link: &WaveLink, terms: &[WaveTerms], k: f64) -> (Complex64, Complex64) {
+/// numbers (real part: −2 Re f terms; imaginary part: the standing-wave term), at wave
+/// number K with `inv_k` = 1/K. Only real parts of the complex products enter, so only
+/// they are formed.
+fn wave_integral(link: &WaveLink, terms: &[WaveTerms], inv_k: f64) -> (Complex64, Complex64) {
     let two_pi = 2.0 * std::f64::consts::PI;
+    let re_mul = |x: Complex64, y: Complex64| x.re * y.re - x.im * y.im;
     let a = &terms[link.start];
     let b = &terms[link.end];
-    // Value: Σ over pieces of (F_end − F_start) c̄ / K.
+    // Value: Σ over pieces of Re[(F_end − F_start) c̄] / K, and the same for e^q.
     let (big_f, exp) = match link.split {
         Some(s) => {
             let m = &terms[s];
             (
-                (m.antiderivative - a.antiderivative) * link.c_bar[0]
-                    + (b.antiderivative - m.antiderivative) * link.c_bar[1],
-                (m.exp - a.exp) * link.c_bar[0] + (b.exp - m.exp) * link.c_bar[1],
+                re_mul(m.antiderivative - a.antiderivative, link.c_bar[0])
+                    + re_mul(b.antiderivative - m.antiderivative, link.c_bar[1]),
+                re_mul(m.exp - a.exp, link.c_bar[0]) + re_mul(b.exp - m.exp, link.c_bar[1]),
             )
         }
         None => (
-            (b.antiderivative - a.antiderivative) * link.c_bar[0],
-            (b.exp - a.exp) * link.c_bar[0],
+            re_mul(b.antiderivative - a.antiderivative, link.c_bar[0]),
+            re_mul(b.exp - a.exp, link.c_bar[0]),
         ),
     };
-    let value = Complex64::new(-2.0 * big_f.re / k, two_pi * exp.re / k);
+    let value = Complex64::new(-2.0 * big_f * inv_k, two_pi * exp * inv_k);
     // Derivative: the split-point terms cancel exactly (module docs of green2d).
-    let f_part = b.value * link.d[1] * link.c_bar[1] - a.value * link.d[0] * link.c_bar[0];
-    let e_part = b.exp * link.d[1] * link.c_bar[1] - a.exp * link.d[0] * link.c_bar[0];
-    let deriv = Complex64::new(-2.0 * f_part.re, two_pi * e_part.re);
+    let f_part = re_mul(b.value, link.d_c_bar[1]) - re_mul(a.value, link.d_c_bar[0]);
+    let e_part = re_mul(b.exp, link.d_c_bar[1]) - re_mul(a.exp, link.d_c_bar[0]);
+    let deriv = Complex64::new(-2.0 * f_part, two_pi * e_part);
     (value, deriv)
+}
+
+/// A square complex matrix stored row by row with its real and imaginary parts apart,
+/// the layout [`lu_solve`] works in.
+struct SplitMatrix {
+    n: usize,
+    re: Vec<f64>,
+    im: Vec<f64>,
+}
+
+impl SplitMatrix {
+    fn zeros(n: usize) -> SplitMatrix {
+        SplitMatrix {
+            n,
+            re: vec![0.0; n * n],
+            im: vec![0.0; n * n],
+        }
+    }
+
+    fn nrows(&self) -> usize {
+        self.n
+    }
+}
+
+/// X with A X = B, by Gaussian elimination with partial pivoting (the largest |Re| + |Im|
+/// in the column, the rule of nalgebra's LU) on the augmented matrix [A | B];
+/// `None` if a pivot is zero. The row updates a_ij −= l_i a_kj, nearly all of the
+/// ≈ n³/3 work, run over contiguous real and imaginary slices, which the compiler
+/// vectorises.
+fn lu_solve(a: &SplitMatrix, b: &DMatrix<Complex64>) -> Option<DMatrix<Complex64>> {
+    let n = a.n;
+    let m = b.ncols();
+    let width = n + m;
+    let mut re = vec![0.0; n * width];
+    let mut im = vec![0.0; n * width];
+    for i in 0..n {
+        re[i * width..i * width + n].copy_from_slice(&a.re[i * n..(i + 1) * n]);
+        im[i * width..i * width + n].copy_from_slice(&a.im[i * n..(i + 1) * n]);
+        for c in 0..m {
+            re[i * width + n + c] = b[(i, c)].re;
+            im[i * width + n + c] = b[(i, c)].im;
+        }
+    }
+    for k in 0..n {
+        let mut pivot = k;
+        let mut largest = 0.0;
+        for i in k..n {
+            let size = re[i * width + k].abs() + im[i * width + k].abs();
+            if size > largest {
+                largest = size;
+                pivot = i;
+            }
+        }
+        if largest <= 0.0 {
+            return None;
+        }
+        if pivot != k {
+            for j in k..width {
+                re.swap(k * width + j, pivot * width + j);
+                im.swap(k * width + j, pivot * width + j);
+            }
+        }
+        let (p_re, p_im) = (re[k * width + k], im[k * width + k]);
+        let norm = p_re * p_re + p_im * p_im;
+        let (inv_re, inv_im) = (p_re / norm, -p_im / norm);
+        let (re_head, re_tail) = re.split_at_mut((k + 1) * width);
+        let (im_head, im_tail) = im.split_at_mut((k + 1) * width);
+        let pivot_re = &re_head[k * width + k + 1..];
+        let pivot_im = &im_head[k * width + k + 1..];
+        for (row_re, row_im) in re_tail
+            .chunks_exact_mut(width)
+            .zip(im_tail.chunks_exact_mut(width))
+        {
+            // The multiplier l_i = a_ik / a_kk.
+            let (x, y) = (row_re[k], row_im[k]);
+            let (l_re, l_im) = (x * inv_re - y * inv_im, x * inv_im + y * inv_re);
+            let rest_re = &mut row_re[k + 1..];
+            let rest_im = &mut row_im[k + 1..];
+            let len = pivot_re.len();
+            for j in 0..len {
+                let (s_re, s_im) = (pivot_re[j], pivot_im[j]);
+                rest_re[j] -= l_re * s_re - l_im * s_im;
+                rest_im[j] -= l_re * s_im + l_im * s_re;
+            }
+        }
+    }
+    // Back substitution U X = Y, column by column of the right-hand side.
+    let mut x = DMatrix::zeros(n, m);
+    for c in 0..m {
+        let col = n + c;
+        for k in (0..n).rev() {
+            let (p_re, p_im) = (re[k * width + k], im[k * width + k]);
+            let (y_re, y_im) = (re[k * width + col], im[k * width + col]);
+            let norm = p_re * p_re + p_im * p_im;
+            let v_re = (y_re * p_re + y_im * p_im) / norm;
+            let v_im = (y_im * p_re - y_re * p_im) / norm;
+            x[(k, c)] = Complex64::new(v_re, v_im);
+            for i in 0..k {
+                let (u_re, u_im) = (re[i * width + k], im[i * width + k]);
+                re[i * width + col] -= u_re * v_re - u_im * v_im;
+                im[i * width + col] -= u_re * v_im + u_im * v_re;
+            }
+        }
+    }
+    Some(x)
 }
 
 #[cfg(test)]
@@ -1712,6 +2010,368 @@ pub(crate) mod tests {
         .unwrap_err()
         .to_string();
         assert_eq!(err, "`rho_kg_m3` = 0: must be finite and > 0");
+    }
+
+    /// The split-row elimination solves A X = B as nalgebra's LU does: on a 37 × 37
+    /// complex matrix that needs pivoting (a zero leading entry, a dominant
+    /// sub-diagonal) with two right-hand sides, the two solutions agree within 1e−12 of
+    /// the largest |x| and the residual |A X − B| is below 1e−12 of |B|; a singular
+    /// matrix gives `None`.
+    #[test]
+    fn inv_split_row_elimination_matches_nalgebra_lu() {
+        let c = Complex64::new;
+        let n = 37;
+        let entry = |i: usize, j: usize| {
+            let (x, y) = (i as f64, j as f64);
+            let value = c((0.7 * x + 1.3 * y).sin(), (0.4 * x * y + 0.2).cos());
+            match (i, j) {
+                (0, 0) => c(0.0, 0.0),
+                _ if i == j + 1 => value + c(5.0, -3.0),
+                _ => value,
+            }
+        };
+        let mut split = SplitMatrix::zeros(n);
+        let mut dense = DMatrix::<Complex64>::zeros(n, n);
+        for i in 0..n {
+            for j in 0..n {
+                let v = entry(i, j);
+                split.re[i * n + j] = v.re;
+                split.im[i * n + j] = v.im;
+                dense[(i, j)] = v;
+            }
+        }
+        let rhs = DMatrix::from_fn(n, 2, |i, k| c(1.0 + i as f64, (k as f64) - 0.5 * i as f64));
+        let x = lu_solve(&split, &rhs).unwrap();
+        let want = dense.clone().lu().solve(&rhs).unwrap();
+        let scale = want.iter().fold(0.0f64, |m, v| m.max(v.norm()));
+        let diff = (&x - &want).iter().fold(0.0f64, |m, v| m.max(v.norm()));
+        assert!(diff < 1e-12 * scale, "{diff:e} of {scale:e}");
+        let residual = (&dense * &x - &rhs)
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.norm()));
+        let rhs_scale = rhs.iter().fold(0.0f64, |m, v| m.max(v.norm()));
+        assert!(residual < 1e-12 * rhs_scale, "residual {residual:e}");
+        assert!(lu_solve(&SplitMatrix::zeros(3), &DMatrix::zeros(3, 1)).is_none());
+    }
+
+    /// The fast path (Taylor-table E₁, factorised e^q, shared repeats, split-row
+    /// elimination) against the output of the previous solver, which evaluated E₁ per
+    /// (field point, node) pair by the series and continued fraction
+    /// ([`WaveTerms::reference`]) and solved with nalgebra's LU. The values were printed
+    /// by that solver at main 617e8f6 (release profile; the twelve cases from
+    /// ξ = ω²L/g = 0.01 up were frozen before from 1533e1c and are bitwise the same):
+    /// a₂₂, a₃₃, a₄₄, a₂₄, a₄₂ and the same damping entries per metre of section, for a
+    /// semicircle (R = 1 m), a rectangle (B = 2 m, T = 1 m) and the RoPax midship
+    /// section (L = T = 6.1 m), ω from 0.049 rad/s (below the lowest default strip
+    /// frequency) to 8.9 rad/s, across the rectangle's first irregular frequency
+    /// (ξ = 1.7126); the semicircle's a₄₄ and a₂₄ about the waterline centre are
+    /// round-off zeros. The two agree to round-off, within 1e−12 of each matrix's
+    /// largest entry (1.8e−13 measured, at 0.049 rad/s; the margin covers another
+    /// platform's libm).
+    #[test]
+    #[allow(clippy::excessive_precision)] // the frozen digits as printed
+    fn regress_fast_solver_reproduces_the_reference_solver() {
+        let cases: [(&str, f64, [f64; 5], [f64; 5]); 15] = [
+            (
+                "semicircle",
+                0.005,
+                [
+                    1637.8188129691177,
+                    6234.475261914122,
+                    5.559930989015888e-29,
+                    -3.5493685319354097e-15,
+                    -3.5493706107708447e-15,
+                ],
+                [
+                    0.06489451094612546,
+                    878.3837958327791,
+                    4.827125028771201e-36,
+                    -2.8656013147788944e-19,
+                    -4.179046103435031e-19,
+                ],
+            ),
+            (
+                "rectangle",
+                0.01,
+                [
+                    2476.3772471060097,
+                    5605.668109517407,
+                    503.67513296117403,
+                    -786.2252101087439,
+                    -791.6678399106993,
+                ],
+                [
+                    0.6488742438709962,
+                    1195.2651229573305,
+                    0.040773883151675475,
+                    -0.16182175129626047,
+                    -0.16346898736896415,
+                ],
+            ),
+            (
+                "ropax",
+                0.0015,
+                [
+                    91801.65479496102,
+                    1153741.9398956008,
+                    4934046.222050419,
+                    233410.5056621511,
+                    231886.91229680707,
+                ],
+                [
+                    0.18368974698967896,
+                    30785.5497973573,
+                    3.272979814958592,
+                    0.7742600791625408,
+                    0.7431781435702396,
+                ],
+            ),
+            (
+                "semicircle",
+                0.05,
+                [
+                    1.7499408509465065e3,
+                    3.112451000587523e3,
+                    5.560259522898012e-29,
+                    -3.932879089425703e-15,
+                    -3.9327487731536396e-15,
+                ],
+                [
+                    1.845243308171844e1,
+                    2.2824898564883233e3,
+                    2.400899605064191e-34,
+                    -4.6209687718863576e-17,
+                    -5.0724438469438886e-17,
+                ],
+            ),
+            (
+                "semicircle",
+                0.5,
+                [
+                    1.6005044514254507e3,
+                    1.050185845464264e3,
+                    5.563301195076281e-29,
+                    -5.132315881537547e-15,
+                    -5.0634472347390215e-15,
+                ],
+                [
+                    3.075295331762134e3,
+                    2.8972252088219407e3,
+                    3.679161929382251e-32,
+                    -9.94682015907765e-15,
+                    -1.0086115413741646e-14,
+                ],
+            ),
+            (
+                "semicircle",
+                2.0,
+                [
+                    3.089150671640725e2,
+                    1.1873760759375423e3,
+                    5.57125186859394e-29,
+                    -6.22357009046707e-16,
+                    -4.431381089674223e-16,
+                ],
+                [
+                    2.710877187796433e3,
+                    8.575890734997163e2,
+                    3.5724751492412863e-31,
+                    -2.909659855699554e-14,
+                    -2.8827709117644535e-14,
+                ],
+            ),
+            (
+                "semicircle",
+                8.0,
+                [
+                    4.912757825382091e2,
+                    1.5281558346727588e3,
+                    5.567541159520819e-29,
+                    4.9656664582536015e-15,
+                    5.061170326393851e-15,
+                ],
+                [
+                    6.353665454589313e2,
+                    3.774088057093307e1,
+                    4.926333863694211e-30,
+                    -5.431737463383649e-14,
+                    -5.241037796726167e-14,
+                ],
+            ),
+            (
+                "rectangle",
+                0.1,
+                [
+                    2.9576964681505015e3,
+                    2.5919295324731866e3,
+                    5.405692320390692e2,
+                    -9.18825069937801e2,
+                    -9.25428586150979e2,
+                ],
+                [
+                    2.1685636605136582e2,
+                    2.5683299087614064e3,
+                    1.451804324354926e1,
+                    -5.5804279906846595e1,
+                    -5.6416986524872925e1,
+                ],
+            ),
+            (
+                "rectangle",
+                1.0,
+                [
+                    2.9767780879815757e2,
+                    1.8838649890838597e3,
+                    3.287894570096222e2,
+                    -1.7170891970889718e2,
+                    -1.717427066215468e2,
+                ],
+                [
+                    5.480433393216434e3,
+                    6.426699455561279e2,
+                    4.876115920454489e2,
+                    -1.6302680650326465e3,
+                    -1.6391414590082152e3,
+                ],
+            ),
+            (
+                "rectangle",
+                1.7126,
+                [
+                    1.2056163847329596e2,
+                    2.1359857911688446e3,
+                    3.0401688270406265e2,
+                    -1.0296116403655998e2,
+                    -1.0336781335748377e2,
+                ],
+                [
+                    3.796908415673036e3,
+                    1.320960901776082e2,
+                    3.2800808805551986e2,
+                    -1.1139935202262216e3,
+                    -1.1176763216646996e3,
+                ],
+            ),
+            (
+                "rectangle",
+                4.0,
+                [
+                    3.5573230831582555e2,
+                    2.3350856871868887e3,
+                    3.309324506211796e2,
+                    -1.8197670430763074e2,
+                    -1.8354838991764353e2,
+                ],
+                [
+                    1.5260860211063828e3,
+                    2.019493365957039e0,
+                    7.655511657756627e1,
+                    -3.4106098948730227e2,
+                    -3.4095923076207566e2,
+                ],
+            ),
+            (
+                "ropax",
+                0.01,
+                [
+                    9.370322785076754e4,
+                    7.482549603806424e5,
+                    4.956656744075603e6,
+                    2.39723562962944e5,
+                    2.3813978208878398e5,
+                ],
+                [
+                    2.017693104931857e1,
+                    7.25097751077538e4,
+                    3.9784803629869276e2,
+                    8.976143576304017e1,
+                    8.880165014079276e1,
+                ],
+            ),
+            (
+                "ropax",
+                0.2,
+                [
+                    1.2053178128206969e5,
+                    2.4762499848074236e5,
+                    5.009723515080805e6,
+                    2.884192075794706e5,
+                    2.8578577001623344e5,
+                ],
+                [
+                    2.97593579810804e4,
+                    1.406627256886012e5,
+                    3.669175439552206e5,
+                    1.049505190288278e5,
+                    1.0399773873586034e5,
+                ],
+            ),
+            (
+                "ropax",
+                1.0,
+                [
+                    1.120750738238426e4,
+                    2.4806531272467153e5,
+                    4.285908639234752e6,
+                    -9.376161610034564e3,
+                    -7.756494957527135e3,
+                ],
+                [
+                    7.469920280447799e4,
+                    3.528167024737782e4,
+                    8.533444028250342e4,
+                    8.252206267617748e4,
+                    7.927773058588582e4,
+                ],
+            ),
+            (
+                "ropax",
+                8.0,
+                [
+                    1.936933684037674e4,
+                    3.151557336034311e5,
+                    4.508794771992172e6,
+                    9.05238459836169e4,
+                    9.162814184976583e4,
+                ],
+                [
+                    8.61131275903829e3,
+                    -2.8598678469317423e2,
+                    2.3181548503339895e3,
+                    -6.48683828439011e3,
+                    -6.424643648324532e3,
+                ],
+            ),
+        ];
+        let semicircle = solver(&SectionContour::semicircle(1.0, 32).unwrap());
+        let rectangle = solver(&SectionContour::rectangle(2.0, 1.0, 32).unwrap());
+        let ropax = solver(&ropax_midship(24));
+        let mut worst: f64 = 0.0;
+        for (name, xi, a_want, b_want) in cases {
+            let (section, length_m) = match name {
+                "semicircle" => (&semicircle, 1.0),
+                "rectangle" => (&rectangle, 1.0),
+                _ => (&ropax, 6.1),
+            };
+            let c = section.coefficients((xi * G / length_m).sqrt()).unwrap();
+            let entries =
+                |m: &Matrix3<f64>| [m[(0, 0)], m[(1, 1)], m[(2, 2)], m[(0, 2)], m[(2, 0)]];
+            for (got, want) in [
+                (entries(&c.added_mass), a_want),
+                (entries(&c.damping), b_want),
+            ] {
+                let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for (g, w) in got.iter().zip(want) {
+                    let err = (g - w).abs() / scale;
+                    worst = worst.max(err);
+                    assert!(
+                        err < 1e-12,
+                        "{name} ξ {xi}: {g} vs {w} ({err:e} of the largest)"
+                    );
+                }
+            }
+        }
+        eprintln!("fast vs reference solver: worst difference {worst:.1e} of the largest entry");
     }
 
     /// Speed target: 40 stations × 100 frequencies of the RoPax (28 segments per station
