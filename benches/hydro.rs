@@ -1,7 +1,10 @@
 //! Frequency-domain hydrodynamics benchmarks: Frank sections and strip theory for the
-//! RoPax (≈ 56 immersed stations × 100 frequencies) and the 6×6 retardation kernels.
+//! RoPax (56 immersed stations × 100 frequencies), 40 of its stations × 100 frequencies
+//! on one thread (the target of issue 3: within 2 s on one core) and the 6×6
+//! retardation kernels (target: within 50 ms).
 //!
-//! Run: `cargo bench --bench hydro`.
+//! Run: `RAYON_NUM_THREADS=1 cargo bench --bench hydro` (the strip model runs its
+//! frequencies on the rayon pool; the 40-station case is single-threaded by design).
 
 use std::hint::black_box;
 use std::path::Path;
@@ -10,9 +13,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Matrix6;
 use rollrisk::commands::kernels::default_strip_frequencies;
 use rollrisk::config::ship::ShipConfig;
-use rollrisk::hydro::frank::FrankOptions;
+use rollrisk::hydro::frank::{FrankOptions, FrankSection, SectionContour};
 use rollrisk::hydro::retardation::{KernelOptions, RetardationKernels};
-use rollrisk::hydro::strip::StripModel;
+use rollrisk::hydro::strip::{SEGMENTS_PER_SECTION, StripModel};
 use rollrisk::ship::Ship;
 
 fn hydro(c: &mut Criterion) {
@@ -32,8 +35,34 @@ fn hydro(c: &mut Criterion) {
         return;
     };
     let omega = default_strip_frequencies();
+    // 40 of the immersed stations, spread over the length, prepared as the strip model
+    // prepares them (same contour refinement, default options).
+    let immersed: Vec<SectionContour> = ship
+        .hull
+        .sections
+        .iter()
+        .filter_map(|s| SectionContour::from_hull_section(s, ship.draught_m).ok())
+        .filter(|c| c.draught_m() >= 0.05 * ship.draught_m)
+        .map(|c| c.refined(SEGMENTS_PER_SECTION))
+        .collect();
+    let Ok(forty) = (0..40)
+        .map(|k| FrankSection::new(&immersed[k * immersed.len() / 40], FrankOptions::default()))
+        .collect::<Result<Vec<_>, _>>()
+    else {
+        eprintln!("cannot prepare the 40 sections");
+        return;
+    };
     let mut group = c.benchmark_group("hydro");
     group.sample_size(10);
+    group.bench_function("frank_40_stations_100_frequencies_one_thread", |b| {
+        b.iter(|| {
+            for section in &forty {
+                for &w in &omega {
+                    let _ = black_box(section.coefficients(black_box(w)));
+                }
+            }
+        })
+    });
     group.bench_function("strip_ropax_100_frequencies", |b| {
         b.iter(|| model.radiation(black_box(&omega), 0.0, 8.0e5))
     });
