@@ -23,8 +23,8 @@
 //! (the default: no further pressure evaluations), or three or seven Gauss points with
 //! the exact pressure. The error vanishes with the panel size h: the plane triangles on
 //! the ruled patches and the interpolated cut line are O(h²), and so is the vertex rule.
-//! The refinement study of `tests/froude_krylov.rs` (in `docs/froude_krylov.md`) shows
-//! the default of 1 m converged.
+//! The refinement study `val_panel_refinement_converges` in `tests/froude_krylov.rs`
+//! (its figures with `--nocapture`) shows the default of 1 m converged.
 //!
 //! A band of panels whose corner heads are all below −Σ a_j min(2, k_j L) (L its
 //! diameter) is dry and skipped unopened: the bilinear interpolant of the corner heads
@@ -98,7 +98,7 @@ impl QuadratureRule {
 pub struct PanelOptions {
     /// Largest side of a panel, m. Default 1 m: in the seed's sea the forces are then
     /// within 0.07 % of their spread of those with 0.25 m panels and Gauss points (the
-    /// refinement study in `docs/froude_krylov.md`).
+    /// refinement study `val_panel_refinement_converges`, `tests/froude_krylov.rs`).
     pub max_panel_size_m: f64,
     /// The integration over each wet triangle. Default [`QuadratureRule::Vertex`].
     pub rule: QuadratureRule,

@@ -75,9 +75,10 @@
 //!   sides where the line passes through its elevation, but in between the line cannot
 //!   follow it. Where a wide, flat, shallow bottom lies near the surface (the RoPax's
 //!   buttocks near the transom) in beam seas this matters: there the pitch moment
-//!   differs from the panel path by 10–18 % of its spread and the roll moment by about
-//!   5 % (`docs/froude_krylov.md`); in stern-quartering, following and head seas all
-//!   components stay within 3 %.
+//!   differed from the panel path by 10–18 % of its spread and the roll moment by about
+//!   5 % in the development runs (not a test); the acceptance test
+//!   `val_sectional_matches_panel_in_irregular_waves` holds the stern-quartering seed
+//!   case within 3 %.
 //! - Along x, the trapezoidal rule on the given stations with each wave averaged over
 //!   the station's strip; the surge force, a small difference of the end pressures, keeps
 //!   the largest error (about 8 % of its spread in the seed's sea).
