@@ -852,3 +852,47 @@ files = "{}"
     let err = String::from_utf8_lossy(&run.stderr);
     assert!(err.contains("key `hydrodynamics.files`"), "{err}");
 }
+
+/// The wave-model keys of a run file: a bad value names the file, the key and the
+/// allowed range; a key that needs a `[waves]` table is refused without one. All are
+/// checked before any hydrodynamics is computed.
+#[test]
+fn issue_4_bad_input_wave_model_keys() {
+    let case = Case::new();
+    let seed = config_text("seed_turning_circle.toml");
+    let waves_at = seed.find("[waves]").expect("seed has [waves]");
+    let (top, waves) = seed.split_at(waves_at);
+    for (extra, needles) in [
+        (
+            "froude_krylov = \"exact\"\n",
+            vec![
+                "key `froude_krylov` = \"exact\"",
+                "\"sectional\" or \"panel\"",
+            ],
+        ),
+        (
+            "memory_stages = \"rk4\"\n",
+            vec!["key `memory_stages`", "\"interpolated\""],
+        ),
+        (
+            "memory_s = 0.001\n",
+            vec!["key `memory_s` = 0.001", "at least dt_s"],
+        ),
+        (
+            "wave_ramp_s = -5.0\n",
+            vec!["key `wave_ramp_s` = -5", "within the run"],
+        ),
+    ] {
+        case.write_run(&format!("{extra}{top}{waves}"));
+        case.assert_simulate_rejected(&[&display(&case.run_file()), &needles[0], &needles[1]]);
+    }
+    // Without a [waves] table the wave-model keys are refused.
+    case.write_run(&format!("wave_ramp_s = 10.0\n{top}"));
+    case.assert_simulate_rejected(&["key `wave_ramp_s`", "only with a [waves] table"]);
+    // A bad sea names its key under `waves.`.
+    case.write_run(&format!(
+        "{top}{}",
+        edit(waves, "hs_m = 4.8", "hs_m = 45.0")
+    ));
+    case.assert_simulate_rejected(&["key `waves.hs_m` = 45", "(0, 30]"]);
+}
