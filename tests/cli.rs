@@ -884,7 +884,7 @@ fn issue_4_bad_input_wave_model_keys() {
         ),
     ] {
         case.write_run(&format!("{extra}{top}{waves}"));
-        case.assert_simulate_rejected(&[&display(&case.run_file()), &needles[0], &needles[1]]);
+        case.assert_simulate_rejected(&[&display(&case.run_file()), needles[0], needles[1]]);
     }
     // Without a [waves] table the wave-model keys are refused.
     case.write_run(&format!("wave_ramp_s = 10.0\n{top}"));
