@@ -497,3 +497,33 @@ fn val_seed_turning_circle_rolls_in_stern_quartering_seas() {
     assert!((period / 19.0 - 1.0).abs() < 0.15, "{period}");
     assert!(heel < 0.0, "outward heel to port: {heel}");
 }
+
+/// The mass matrix in waves: a∞ replaces the radiating DOFs' constants, surge keeps its
+/// own, and I_x + a₄₄(ω_φ) is the total roll inertia of the 19 s roll period.
+#[test]
+fn inv_seaway_mass_matrix_keeps_the_roll_period() {
+    let ship = crate::common::ropax();
+    let mut a_inf = Matrix6::zeros();
+    for (i, v) in [0.0, 9.0e6, 1.8e7, 2.5e8, 2.2e10, 1.7e10]
+        .iter()
+        .enumerate()
+    {
+        a_inf[(i, i)] = *v;
+    }
+    a_inf[(2, 4)] = 3.0e7;
+    a_inf[(4, 2)] = 3.0e7;
+    let a44_roll = 3.1e8;
+    let m = ship.seaway_mass_matrix(&a_inf, a44_roll).unwrap();
+    assert_eq!(m.added[(0, 0)], ship.mass_matrix.added[(0, 0)]);
+    for i in 1..6 {
+        assert_eq!(m.added[(i, i)], a_inf[(i, i)]);
+    }
+    assert_eq!(m.added[(2, 4)], 3.0e7);
+    let total = m.inertia_kg_m2[(0, 0)] + a44_roll;
+    assert!((total / ship.roll_inertia_total_kg_m2 - 1.0).abs() < 1e-12);
+    // An a₄₄ beyond the total roll inertia leaves no positive I_x.
+    assert!(
+        ship.seaway_mass_matrix(&a_inf, 2.0 * ship.roll_inertia_total_kg_m2)
+            .is_err()
+    );
+}

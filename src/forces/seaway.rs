@@ -327,3 +327,49 @@ impl ForceModel for ShipForces {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Matrix6;
+
+    #[test]
+    fn ramp_rises_smoothly_from_zero_to_one() {
+        assert_eq!(ramp_factor(0.0, 20.0), 0.0);
+        assert!((ramp_factor(10.0, 20.0) - 0.5).abs() < 1e-15);
+        assert_eq!(ramp_factor(20.0, 20.0), 1.0);
+        assert_eq!(ramp_factor(-1.0, 20.0), 0.0);
+        assert_eq!(ramp_factor(0.0, 0.0), 1.0);
+        // Monotone, with zero slope at both ends (½(1 − cos)).
+        let r: Vec<f64> = (0..=200)
+            .map(|i| ramp_factor(0.1 * f64::from(i), 20.0))
+            .collect();
+        assert!(r.windows(2).all(|w| w[1] >= w[0]));
+        assert!(r[1] < 1e-3 && 1.0 - r[199] < 1e-3);
+    }
+
+    /// Only the entries among sway, heave, roll, pitch and yaw are kept; surge's row and
+    /// column are zero.
+    #[test]
+    fn seakeeping_kernels_drop_surge_only() {
+        let kernels = RetardationKernels {
+            dt_s: 0.1,
+            samples: 3,
+            values: (0..36).map(|e| vec![1.0 + e as f64; 3]).collect(),
+            added_mass_inf: Matrix6::identity(),
+            added_mass_inf_from_data: true,
+            damping_inf: Matrix6::zeros(),
+        };
+        let kept = seakeeping_kernels(&kernels);
+        for i in 0..6 {
+            for j in 0..6 {
+                let v = kept.entry(i, j)[1];
+                if i == 0 || j == 0 {
+                    assert_eq!(v, 0.0, "({i}, {j})");
+                } else {
+                    assert_eq!(v, kernels.entry(i, j)[1], "({i}, {j})");
+                }
+            }
+        }
+    }
+}
