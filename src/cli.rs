@@ -22,7 +22,7 @@ pub enum Command {
     ///
     /// Reads a run file (which names a ship file), integrates the 6-DOF motion with RK4
     /// and writes DIR/timeseries.parquet, DIR/summary.json and DIR/roll.svg. With a
-    /// [waves] table the ship sails in waves (non-linear Froude–Krylov, diffraction,
+    /// `[waves]` table the ship sails in waves (non-linear Froude–Krylov, diffraction,
     /// radiation memory). Nothing is written when the input is invalid.
     ///
     /// Example:
