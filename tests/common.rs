@@ -4,6 +4,8 @@ use std::path::{Path, PathBuf};
 
 use rollrisk::commands::simulate::{Outcome, Prepared, execute, prepare};
 use rollrisk::config::ship::ShipConfig;
+use rollrisk::hydro::frank::FrankOptions;
+use rollrisk::hydro::strip::StripModel;
 use rollrisk::ship::Ship;
 
 /// A path inside the repository.
@@ -15,6 +17,18 @@ pub fn repo(path: &str) -> PathBuf {
 pub fn ropax() -> Ship {
     let cfg = ShipConfig::from_file(&repo("configs/ropax.toml")).expect("ship file");
     Ship::from_config(&cfg).expect("ship")
+}
+
+/// The built-in strip theory of `ship` with the default Frank options.
+pub fn strip_model(ship: &Ship) -> StripModel {
+    StripModel::new(
+        &ship.hull,
+        ship.draught_m,
+        ship.lcg_m,
+        ship.kg_m,
+        FrankOptions::default(),
+    )
+    .expect("strip model")
 }
 
 /// Prepare and execute a run file of the repository.

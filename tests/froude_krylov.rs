@@ -112,20 +112,11 @@ fn inv_sectional_calm_water_is_the_hydrostatic_force() {
 /// end pressures, is reported only.
 #[test]
 fn val_small_regular_waves_give_the_strip_theory_froude_krylov() {
-    use rollrisk::hydro::frank::FrankOptions;
-    use rollrisk::hydro::strip::StripModel;
     use rustfft::num_complex::Complex64;
     let ship = ropax();
     let (hull, sectional) = models(&ship);
     let panel = PanelFroudeKrylov::new(&hull, PanelOptions::default()).unwrap();
-    let strip = StripModel::new(
-        &ship.hull,
-        ship.draught_m,
-        ship.lcg_m,
-        ship.kg_m,
-        FrankOptions::default(),
-    )
-    .unwrap();
+    let strip = crate::common::strip_model(&ship);
     let omegas = [0.4, 0.6, 0.8, 1.0];
     let headings: Vec<f64> = [30.0f64, 90.0, 150.0]
         .iter()

@@ -1,7 +1,6 @@
 //! Strip theory of the reference RoPax and its retardation kernels.
 
 use nalgebra::Matrix6;
-use rollrisk::hydro::frank::FrankOptions;
 use rollrisk::hydro::retardation::{KernelOptions, RetardationKernels};
 use rollrisk::hydro::strip::StripModel;
 
@@ -24,14 +23,7 @@ fn ropax_strip() -> &'static StripData {
 
 fn compute_ropax_strip() -> StripData {
     let ship = ropax();
-    let model = StripModel::new(
-        &ship.hull,
-        ship.draught_m,
-        ship.lcg_m,
-        ship.kg_m,
-        FrankOptions::default(),
-    )
-    .unwrap();
+    let model = crate::common::strip_model(&ship);
     let omega: Vec<f64> = (0..100).map(|i| 0.05 + 0.05 * f64::from(i)).collect();
     let a11 = ship.mass_matrix.added[(0, 0)];
     let coeffs = model.radiation(&omega, 0.0, a11).unwrap();

@@ -747,26 +747,38 @@ mod tests {
         assert!(none.centroid().is_none());
     }
 
-    #[test]
-    fn inv_prepared_polygon_matches_direct_clip() {
-        // Random cut lines through a non-convex 40-vertex polygon (a wavy section):
-        // the chunked clip must equal the vertex-by-vertex clip to round-off.
-        let mut poly: Vec<[f64; 2]> = (0..20)
+    /// A non-convex wavy section of 2 `points` vertices, `dz` m apart in height on each
+    /// side: half breadth 6 + 1.5 sin(1.3 z), mirrored to port.
+    fn wavy_section(points: u32, dz: f64) -> Vec<[f64; 2]> {
+        let mut poly: Vec<[f64; 2]> = (0..points)
             .map(|i| {
-                let z = f64::from(i) * 0.75;
+                let z = f64::from(i) * dz;
                 [6.0 + 1.5 * (z * 1.3).sin(), z]
             })
             .collect();
         let port: Vec<[f64; 2]> = poly.iter().rev().map(|p| [-p[0], p[1]]).collect();
         poly.extend(port);
-        let prepared = PreparedPolygon::new(&poly);
-        let mut seed = 12345u64;
-        let mut uniform = || {
+        poly
+    }
+
+    /// Uniform numbers in [0, 1) from a 64-bit linear congruential generator (Knuth's
+    /// MMIX constants) started at `seed`: reproducible test inputs.
+    fn uniform_sequence(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
             seed = seed
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        }
+    }
+
+    #[test]
+    fn inv_prepared_polygon_matches_direct_clip() {
+        // Random cut lines through a non-convex 40-vertex polygon (a wavy section):
+        // the chunked clip must equal the vertex-by-vertex clip to round-off.
+        let poly = wavy_section(20, 0.75);
+        let prepared = PreparedPolygon::new(&poly);
+        let mut uniform = uniform_sequence(12345);
         for _ in 0..2000 {
             let angle = (uniform() - 0.5) * 2.4;
             let (sa, ca) = f64::sin_cos(angle);
@@ -869,22 +881,9 @@ mod tests {
         // The streaming two-stage clip (with its chunk shortcuts) against clipping the
         // polygon explicitly by the first line and integrating the result clipped by the
         // second, for random line pairs through the wavy non-convex section.
-        let mut poly: Vec<[f64; 2]> = (0..30)
-            .map(|i| {
-                let z = f64::from(i) * 0.5;
-                [6.0 + 1.5 * (z * 1.3).sin(), z]
-            })
-            .collect();
-        let port: Vec<[f64; 2]> = poly.iter().rev().map(|p| [-p[0], p[1]]).collect();
-        poly.extend(port);
+        let poly = wavy_section(30, 0.5);
         let prepared = PreparedPolygon::new(&poly);
-        let mut seed = 987_654_321u64;
-        let mut uniform = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = uniform_sequence(987_654_321);
         let scale = polygon_integrals(&poly).area_m2 * 20.0;
         let line = |u: &mut dyn FnMut() -> f64| {
             let angle = (u() - 0.5) * 2.0 * std::f64::consts::PI;

@@ -1648,20 +1648,24 @@ pub(crate) mod tests {
         assert!(a < 0.03 && b < 0.03, "worst errors a {a}, b {b}");
     }
 
-    /// The RoPax of `configs/hulls/ropax_offsets.csv` at its design draught 6.1 m,
-    /// closed at 15 m: the station nearest midships (x = Lpp/2 = 79 m), refined to
-    /// `segments`.
-    pub(crate) fn ropax_midship(segments: usize) -> SectionContour {
+    /// The hull section of the RoPax (`configs/hulls/ropax_offsets.csv`, closed at 15 m)
+    /// nearest midships (x = Lpp/2 = 79 m).
+    pub(crate) fn ropax_midship_section() -> crate::hull::Section {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("configs/hulls/ropax_offsets.csv");
         let offsets = crate::hull::offsets::read_offsets(&path).unwrap();
         let hull = crate::hull::Hull::from_offsets(&offsets, 15.0, &path).unwrap();
-        let station = hull
-            .sections
-            .iter()
+        hull.sections
+            .into_iter()
             .min_by(|a, b| (a.x_ap_m - 79.0).abs().total_cmp(&(b.x_ap_m - 79.0).abs()))
-            .unwrap();
-        SectionContour::from_hull_section(station, 6.1)
+            .unwrap()
+    }
+
+    /// The RoPax of `configs/hulls/ropax_offsets.csv` at its design draught 6.1 m,
+    /// closed at 15 m: the station nearest midships (x = Lpp/2 = 79 m), refined to
+    /// `segments`.
+    pub(crate) fn ropax_midship(segments: usize) -> SectionContour {
+        SectionContour::from_hull_section(&ropax_midship_section(), 6.1)
             .unwrap()
             .refined(segments)
     }

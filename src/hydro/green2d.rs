@@ -380,7 +380,7 @@ impl WaveArgument {
         let ring = (ln_r / RING_WIDTH) as usize;
         let value = if ring < RINGS {
             let cell = &wave_table().cells[ring * SECTORS + sector];
-            let taylor = polynomial_complex(&cell.coefficients, q - cell.centre);
+            let taylor = polynomial(&cell.coefficients, q - cell.centre);
             if sector >= F_SECTORS_FROM {
                 taylor
             } else {
@@ -432,7 +432,7 @@ const fn series_degrees() -> [usize; SERIES_BUCKETS] {
 fn ein_unit_disc(z: Complex64, r_sq: f64) -> Complex64 {
     let bucket = ((r_sq * SERIES_BUCKETS as f64) as usize).min(SERIES_BUCKETS - 1);
     let degree = SERIES_DEGREE[bucket];
-    polynomial_real(&EIN_COEFFICIENTS[..degree], z) * z
+    polynomial(&EIN_COEFFICIENTS[..degree], z) * z
 }
 
 /// Terms of the asymptotic series kept in [`scaled_e1_asymptotic_fixed`]: at |z| ≥ 110
@@ -460,18 +460,22 @@ const fn asymptotic_coefficients() -> [f64; ASYMPTOTIC_TERMS] {
 /// e^z E₁(z) ≈ Σ_{n<16} (−1)ⁿ n!/z^{n+1}, for |z| ≥ e^{4.7} ≈ 110 (the fast path).
 fn scaled_e1_asymptotic_fixed(z: Complex64) -> Complex64 {
     let inv = z.inv();
-    polynomial_real(&ASYMPTOTIC_COEFFICIENTS, inv) * inv
+    polynomial(&ASYMPTOTIC_COEFFICIENTS, inv) * inv
 }
 
-/// Σ cₙ zⁿ for real coefficients, as four interleaved Horner chains in z⁴ (the powers
-/// n ≡ 0, 1, 2, 3 mod 4), which cuts the dependency chain of the plain rule to a quarter:
-/// the evaluation is bound by the latency of the complex multiplications, not their
-/// number.
-fn polynomial_real(c: &[f64], z: Complex64) -> Complex64 {
+/// Σ cₙ zⁿ for real (`f64`) or complex coefficients, as four interleaved Horner chains
+/// in z⁴ (the powers n ≡ 0, 1, 2, 3 mod 4), which cuts the dependency chain of the plain
+/// rule to a quarter: the evaluation is bound by the latency of the complex
+/// multiplications, not their number.
+fn polynomial<T>(c: &[T], z: Complex64) -> Complex64
+where
+    T: Copy,
+    Complex64: From<T> + std::ops::Add<T, Output = Complex64>,
+{
     let full = c.len() / 4 * 4;
     let mut chains = [Complex64::new(0.0, 0.0); 4];
     for (chain, &top) in chains.iter_mut().zip(&c[full..]) {
-        *chain = Complex64::new(top, 0.0);
+        *chain = Complex64::from(top);
     }
     let z_sq = z * z;
     let z_4 = z_sq * z_sq;
@@ -480,26 +484,11 @@ fn polynomial_real(c: &[f64], z: Complex64) -> Complex64 {
             *chain = *chain * z_4 + coefficient;
         }
     }
-    let [c0, c1, c2, c3] = chains;
-    (c0 + z * c1) + z_sq * (c2 + z * c3)
+    join_chains(chains, z, z_sq)
 }
 
-/// Σ cₙ zⁿ for complex coefficients, four interleaved Horner chains as
-/// [`polynomial_real`].
-fn polynomial_complex(c: &[Complex64], z: Complex64) -> Complex64 {
-    let full = c.len() / 4 * 4;
-    let mut chains = [Complex64::new(0.0, 0.0); 4];
-    for (chain, &top) in chains.iter_mut().zip(&c[full..]) {
-        *chain = top;
-    }
-    let z_sq = z * z;
-    let z_4 = z_sq * z_sq;
-    for four in c[..full].chunks_exact(4).rev() {
-        for (chain, &coefficient) in chains.iter_mut().zip(four) {
-            *chain = *chain * z_4 + coefficient;
-        }
-    }
-    let [c0, c1, c2, c3] = chains;
+/// (c₀ + z c₁) + z² (c₂ + z c₃): the four Horner chains of [`polynomial`] joined.
+fn join_chains([c0, c1, c2, c3]: [Complex64; 4], z: Complex64, z_sq: Complex64) -> Complex64 {
     (c0 + z * c1) + z_sq * (c2 + z * c3)
 }
 

@@ -52,7 +52,7 @@ use super::frank::{ContourPanel, SectionMode, SectionPotentials};
 
 /// ∫₀¹ e^{tΔ} dt = (e^Δ − 1)/Δ and ∫₀¹ t e^{tΔ} dt = (e^Δ(Δ − 1) + 1)/Δ², by their series
 /// where |Δ| is small.
-fn exponential_moments(delta: Complex64) -> (Complex64, Complex64) {
+pub(crate) fn exponential_moments(delta: Complex64) -> (Complex64, Complex64) {
     if delta.norm() < 1e-3 {
         let d = delta;
         (

@@ -104,6 +104,7 @@ use super::{Placement, PreparedWaves, WaveForce, WettedHull};
 use crate::error::WaveForceError;
 use crate::forces::Force6;
 use crate::hull::section::{HalfPlane, PreparedPolygon};
+use crate::hydro::strip_excitation::exponential_moments;
 use crate::state::State;
 use crate::waves::realisation::WaveComponents;
 
@@ -830,24 +831,6 @@ fn body_third_moments(m: &crate::hull::section::SectionMoments, kg: f64) -> [f64
     ]
 }
 
-/// ∫₀¹ e^{tΔ} dt = (e^Δ − 1)/Δ and ∫₀¹ t e^{tΔ} dt = (e^Δ(Δ − 1) + 1)/Δ², by their
-/// series where |Δ| is small.
-fn exponential_moments(delta: Complex64) -> (Complex64, Complex64) {
-    if delta.norm() < 1e-3 {
-        let d = delta;
-        (
-            1.0 + d * (0.5 + d * (1.0 / 6.0 + d / 24.0)),
-            0.5 + d * (1.0 / 3.0 + d * (0.125 + d / 30.0)),
-        )
-    } else {
-        let e = delta.exp();
-        (
-            (e - 1.0) / delta,
-            (e * (delta - 1.0) + 1.0) / (delta * delta),
-        )
-    }
-}
-
 /// The exact linear Froude–Krylov force of a calm-water section per unit complex
 /// amplitude at its reference point (module docs), for wavenumber `k_per_m` and
 /// s = sin μ: [ikρg A_k, −ρg F_y, −ρg F_z, −ρg F_K, ikρg Z_k, −ikρg Y_k] with
@@ -970,15 +953,7 @@ mod tests {
     /// midship section: two implementations of the same integrals.
     #[test]
     fn val_exact_section_force_matches_strip_excitation() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("configs/hulls/ropax_offsets.csv");
-        let offsets = crate::hull::offsets::read_offsets(&path).unwrap();
-        let hull = crate::hull::Hull::from_offsets(&offsets, 15.0, &path).unwrap();
-        let station = hull
-            .sections
-            .iter()
-            .min_by(|a, b| (a.x_ap_m - 79.0).abs().total_cmp(&(b.x_ap_m - 79.0).abs()))
-            .unwrap();
+        let station = crate::hydro::frank::tests::ropax_midship_section();
         let contour = calm_contour(&station.half_breadths, 6.1);
         let panels: Vec<ContourPanel> = contour
             .iter()
