@@ -50,6 +50,8 @@ pub mod ship;
 pub mod state;
 /// Statistics of time series: turning-circle, zig-zag and roll-decay metrics, roll statistics.
 pub mod stats;
+/// Branch-free, vectorisable sine and cosine of many phases; the instruction-set dispatch.
+pub mod trig;
 /// Physical constants and unit conversions.
 pub mod units;
 /// Incident waves: spectra, seeded long-crested realisations, elevation and pressure.

@@ -58,6 +58,40 @@ fn models(ship: &Ship) -> (WettedHull, SectionalFroudeKrylov) {
     (hull, sectional)
 }
 
+/// The two builds of the sectional path's hot loop (`rollrisk::trig`): the portable one
+/// (plain multiply-adds) and, where the CPU has them, AVX2 + FMA (fused) give the same
+/// force within 1e-12 of its scale, in the seed's sea with the ship moving, and each is
+/// reproducible bit for bit.
+#[test]
+fn inv_sectional_dispatch_paths_agree() {
+    use rollrisk::trig::Simd;
+    let ship = ropax();
+    let (_, sectional) = models(&ship);
+    let portable = sectional.clone().with_simd(Simd::Portable);
+    let best = sectional.with_simd(Simd::detect());
+    let sea = seed_sea(35f64.to_radians(), 3, ship.forces.hydrostatic.g_m_s2());
+    let run = best.prepare_waves(&sea).unwrap();
+    let weight = ship.forces.hydrostatic.weight_n();
+    for i in 0..40 {
+        let t = 3.7 * f64::from(i);
+        let s = prescribed(&ship, t);
+        let (a, b) = (
+            dofs(&portable.force(&s, &run, t)),
+            dofs(&best.force(&s, &run, t)),
+        );
+        for m in 0..6 {
+            let scale = if m < 3 { weight } else { weight * ship.lpp_m };
+            assert!(
+                (a[m] - b[m]).abs() <= 1e-12 * scale,
+                "t {t} DOF {m}: {} vs {}",
+                a[m],
+                b[m]
+            );
+        }
+        assert_eq!(dofs(&best.force(&s, &run, t)), b);
+    }
+}
+
 /// In calm water the sectional path is the calm-water hydrostatics: the same sections,
 /// the same trapezoidal rule, the same clipped polygons (a different clipping routine),
 /// so they agree to round-off, here in six states from upright to 40° heel with trim

@@ -26,6 +26,7 @@ use rustfft::num_complex::Complex64;
 
 use crate::hydro::coefficients::ExcitationForces;
 use crate::hydro::rao::GridBracket;
+use crate::trig::{Arith, Plain, REDUCTION_LIMIT_RAD, Reference};
 use crate::waves::realisation::WaveComponents;
 
 /// What is wrong with the excitation data for the diffraction force.
@@ -55,6 +56,9 @@ pub struct DiffractionForce {
     amplitude_m: Vec<f64>,
     phase_rad: Vec<f64>,
     direction_rad: f64,
+    /// The largest ω, k and |ε|: a bound on the phases (the fast `sin_cos` is exact to
+    /// [`REDUCTION_LIMIT_RAD`]).
+    largest: [f64; 3],
 }
 
 /// μ wrapped into [0, 2π).
@@ -128,6 +132,12 @@ impl DiffractionForce {
             amplitude_m: waves.amplitude_m.clone(),
             phase_rad: waves.phase_rad.clone(),
             direction_rad: waves.direction_rad,
+            largest: [
+                &waves.omega_rad_s,
+                &waves.wavenumber_per_m,
+                &waves.phase_rad,
+            ]
+            .map(|v| v.iter().fold(0.0f64, |m, x| m.max(x.abs()))),
         })
     }
 
@@ -146,10 +156,19 @@ impl DiffractionForce {
         let (sb, cb) = self.direction_rad.sin_cos();
         let travel = x_m * cb + y_m * sb;
         let mut out = [0.0; 6];
+        let [omega_max, k_max, phase_max] = self.largest;
+        let polynomial =
+            omega_max * t_s.abs() + k_max * travel.abs() + phase_max <= REDUCTION_LIMIT_RAD;
         for j in 0..self.omega_rad_s.len() {
             let theta =
                 self.omega_rad_s[j] * t_s - self.wavenumber_per_m[j] * travel + self.phase_rad[j];
-            let c = Complex64::from_polar(self.amplitude_m[j], theta);
+            let (sin, cos) = if polynomial {
+                Plain::sin_cos(theta)
+            } else {
+                Reference::sin_cos(theta)
+            };
+            let a = self.amplitude_m[j];
+            let c = Complex64::new(a * cos, a * sin);
             let (a, b) = (&self.table[j * columns + lo], &self.table[j * columns + hi]);
             for d in 0..6 {
                 let x = a[d] * (1.0 - frac) + b[d] * frac;

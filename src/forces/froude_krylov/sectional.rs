@@ -106,6 +106,7 @@ use crate::forces::Force6;
 use crate::hull::section::{HalfPlane, PreparedPolygon};
 use crate::hydro::strip_excitation::exponential_moments;
 use crate::state::State;
+use crate::trig::{Arith, Fused, Plain, REDUCTION_LIMIT_RAD, Reference, Simd};
 use crate::waves::realisation::WaveComponents;
 
 /// Points of the |sin μ| table, uniform on [0, 1]: spacing 1/32.
@@ -128,10 +129,26 @@ const FIELD_PARAMETERS: usize = 14;
 /// Number of wave sums per station (module docs).
 const SUMS: usize = 10;
 
-/// Whether each sum takes the cosine (false) or the sine (true) of the phase.
-const SUM_USES_SINE: [bool; SUMS] = [
-    false, true, false, false, true, true, false, true, true, false,
-];
+/// Components per lane block of the hot loop: the partial sums of each wave sum, and
+/// the padding of a run's components (two AVX2 registers of f64).
+const LANES: usize = 8;
+
+/// Columns of a run's table per station and heading node, each over the components:
+/// the amplitudes of the field's elevation term a·A·cos u and slope term a·A·k·sinc u
+/// (A the strip average, u = k b |sin μ|), then the exact linear section force per unit
+/// complex amplitude times a·A, one real number per DOF: for the port–starboard
+/// symmetric section each DOF's force is purely real (heave, yaw lever) or purely
+/// imaginary (surge, sway, roll, pitch lever), see [`EXACT_IS_REAL`].
+const NODE_COLUMNS: usize = 8;
+
+/// Whether the exact linear force of each DOF (surge / cos μ, sway, heave, roll, pitch
+/// lever / cos μ, yaw lever / cos μ) is real (its column holds Re E and the force is
+/// Σ cos θ · Re E) or imaginary (the column holds Im E, the force is −Σ sin θ · Im E).
+const EXACT_IS_REAL: [bool; 6] = [false, false, true, false, false, true];
+
+/// Columns per station that do not depend on the heading: the depth-fit rates κ₁, κ₂
+/// (elevation term) and κ (slope term) of each component.
+const STATION_COLUMNS: usize = 3;
 
 /// The local pressure field of one station (module docs): with w = h·(r − r_s) the
 /// in-plane along-wave offset, above the mean level p/ρg = Z + ζ + σw, below it
@@ -248,6 +265,8 @@ pub struct SectionalFroudeKrylov {
     /// The wave direction in body axes at the calm-water trim is
     /// (cos θ₀ cos μ, sin μ, sin θ₀ cos μ): (cos θ₀, sin θ₀).
     trim_cos_sin: (f64, f64),
+    /// The instruction set of the hot loop ([`crate::trig`]).
+    simd: Simd,
 }
 
 impl SectionalFroudeKrylov {
@@ -292,6 +311,7 @@ impl SectionalFroudeKrylov {
             stations: Vec::new(),
             wet: Vec::new(),
             trim_cos_sin: (pitch_eq.cos(), pitch_eq.sin()),
+            simd: Simd::detect(),
         };
         let place = Placement {
             xi_g_m: 0.0,
@@ -307,6 +327,18 @@ impl SectionalFroudeKrylov {
             .collect();
         model.stations = stations;
         model
+    }
+
+    /// The same model with its hot loop on the instruction set `simd` (the default is
+    /// [`Simd::detect`]; a set the CPU lacks falls back to the portable build).
+    #[must_use]
+    pub fn with_simd(mut self, simd: Simd) -> Self {
+        self.simd = if simd == Simd::Avx2Fma && Simd::detect() != Simd::Avx2Fma {
+            Simd::Portable
+        } else {
+            simd
+        };
+        self
     }
 
     /// Number of stations, and of those wet at rest.
@@ -477,65 +509,69 @@ impl SectionalFroudeKrylov {
         }
     }
 
-    /// The per-run form of a realisation: the validated components, the local-field
-    /// amplitudes of every component at every station, and the table of exact linear
-    /// section forces (module docs).
+    /// The per-run form of a realisation: the validated components (padded with zero
+    /// amplitudes to a multiple of the lanes), the local-field amplitudes of every
+    /// component at every station and heading node, the depth-fit rates, and the table
+    /// of exact linear section forces (module docs).
     ///
     /// # Errors
     /// As [`PreparedWaves::new`].
     pub fn prepare(&self, waves: &WaveComponents) -> Result<SectionalWaves, WaveForceError> {
         let waves = PreparedWaves::new(waves)?;
         let n = waves.len();
+        let padded = n.div_ceil(LANES) * LANES;
         let rho_g = self.hull.rho_g_n_m3();
-        let mut table = vec![[0.0f32; 12]; self.wet.len() * HEADING_NODES * n];
-        for (w, &si) in self.wet.iter().enumerate() {
-            let st = &self.stations[si];
-            for node in 0..HEADING_NODES {
-                let s = node as f64 / (HEADING_NODES - 1) as f64;
-                let row = (w * HEADING_NODES + node) * n;
-                for j in 0..n {
-                    let k = waves.wavenumber_per_m()[j];
-                    let e = exact_section_force(&st.contour, k, s, st.z_ref_m, rho_g);
-                    let a = waves.amplitude_m()[j] * self.strip_average(st, k, s);
-                    let entry = &mut table[row + j];
-                    for (m, v) in e.iter().enumerate() {
-                        entry[2 * m] = (a * v.re) as f32;
-                        entry[2 * m + 1] = (a * v.im) as f32;
-                    }
-                }
-            }
-        }
-        // The local field of each component over each station (module docs), with
-        // u = k b |sin μ|, the line factors M(u), S(u) and the depth fits κ₁, κ₂ (and
-        // κ of the linear fit for the slope decay).
-        let mut fits = vec![[0.0f32; SUMS]; self.stations.len() * HEADING_NODES * n];
+        let pad = |v: &[f64]| {
+            let mut p = v.to_vec();
+            p.resize(padded, 0.0);
+            p
+        };
+        let stations = self.stations.len();
+        let mut node_columns = vec![0.0f32; stations * HEADING_NODES * NODE_COLUMNS * padded];
+        let mut station_columns = vec![0.0f32; stations * STATION_COLUMNS * padded];
         for (si, st) in self.stations.iter().enumerate() {
+            let rates = &mut station_columns
+                [si * STATION_COLUMNS * padded..(si + 1) * STATION_COLUMNS * padded];
+            for j in 0..n {
+                let k = waves.wavenumber_per_m()[j];
+                let (k1, k2) = quadratic_decay_fit(k, st.fit_depth_m);
+                rates[j] = k1 as f32;
+                rates[padded + j] = k2 as f32;
+                rates[2 * padded + j] = decay_fit_rate_per_m(k, st.fit_depth_m) as f32;
+            }
             for node in 0..HEADING_NODES {
                 let s = node as f64 / (HEADING_NODES - 1) as f64;
-                let row = (si * HEADING_NODES + node) * n;
+                let base = (si * HEADING_NODES + node) * NODE_COLUMNS * padded;
+                let columns = &mut node_columns[base..base + NODE_COLUMNS * padded];
                 for j in 0..n {
                     let k = waves.wavenumber_per_m()[j];
                     let a = waves.amplitude_m()[j] * self.strip_average(st, k, s);
                     let (mean, slope) = side_line_factors(k * st.fit_half_breadth_m * s);
-                    let (k1, k2) = quadratic_decay_fit(k, st.fit_depth_m);
-                    let kappa = decay_fit_rate_per_m(k, st.fit_depth_m);
-                    fits[row + j] = [
-                        a * mean,
-                        a * k * slope,
-                        a * k1 * mean,
-                        a * k2 * mean,
-                        a * kappa * k * slope,
-                        a * k * mean,
-                        a * k * k * slope,
-                        a * k1 * k * mean,
-                        a * k2 * k * mean,
-                        a * kappa * k * k * slope,
-                    ]
-                    .map(|v| v as f32);
+                    columns[j] = (a * mean) as f32;
+                    columns[padded + j] = (a * k * slope) as f32;
+                    if !st.contour.is_empty() {
+                        let e = exact_section_force(&st.contour, k, s, st.z_ref_m, rho_g);
+                        for (m, v) in e.iter().enumerate() {
+                            let part = if EXACT_IS_REAL[m] { v.re } else { v.im };
+                            columns[(2 + m) * padded + j] = (a * part) as f32;
+                        }
+                    }
                 }
             }
         }
-        Ok(SectionalWaves { waves, fits, table })
+        let largest = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        Ok(SectionalWaves {
+            largest_omega_rad_s: largest(waves.omega_rad_s()),
+            largest_wavenumber_per_m: largest(waves.wavenumber_per_m()),
+            largest_phase_rad: largest(waves.phase_rad()),
+            omega_rad_s: pad(waves.omega_rad_s()),
+            wavenumber_per_m: pad(waves.wavenumber_per_m()),
+            phase_rad: pad(waves.phase_rad()),
+            padded,
+            waves,
+            node_columns,
+            station_columns,
+        })
     }
 
     /// Gravity + buoyancy + Froude–Krylov force, body axes, about the CG.
@@ -546,7 +582,7 @@ impl SectionalFroudeKrylov {
 
     /// [`SectionalFroudeKrylov::force_in`] with the wave amplitudes times `wave_scale`:
     /// every field sum and table sum is linear in the amplitudes, so the scale multiplies
-    /// the sums.
+    /// the sums. The wave sums run on the model's instruction set ([`crate::trig`]).
     #[must_use]
     pub fn force_in_scaled(
         &self,
@@ -556,12 +592,6 @@ impl SectionalFroudeKrylov {
         wave_scale: f64,
     ) -> Force6 {
         let waves = &run.waves;
-        let n = waves.len();
-        let (omega, k, phase) = (
-            waves.omega_rad_s(),
-            waves.wavenumber_per_m(),
-            waves.phase_rad(),
-        );
         let place = Placement::new(state, waves);
         let h = place.along_wave_body;
         let h_now = [h.x, h.y, h.z];
@@ -574,65 +604,21 @@ impl SectionalFroudeKrylov {
         let pos = sin_mu.abs().min(1.0) * (HEADING_NODES - 1) as f64;
         let node = (pos.floor() as usize).min(HEADING_NODES - 2);
         let frac = pos - node as f64;
-        let lerp = |lo: f64, hi: f64| (1.0 - frac) * lo + frac * hi;
         let odd = if sin_mu < 0.0 { -1.0 } else { 1.0 };
         let parity = [1.0, odd, 1.0, odd, 1.0, odd];
 
         let mut total = [0.0f64; 6];
-        let mut wet_index = 0;
         for (si, st) in self.stations.iter().enumerate() {
             let (xi, _) = place.earth_xi_z(&Vector3::new(st.x_m, 0.0, st.z_ref_m));
-            let fit_base = (si * HEADING_NODES + node) * n;
-            let (fit0, fit1) = (
-                &run.fits[fit_base..fit_base + n],
-                &run.fits[fit_base + n..fit_base + 2 * n],
-            );
-            // The field sums at the two heading nodes.
-            let mut s0 = [0.0f64; SUMS];
-            let mut s1 = [0.0f64; SUMS];
-            let has_table = self.wet.get(wet_index) == Some(&si);
-            let mut exact = [0.0f64; 6];
-            let mut add_fits = |j: usize, sn: f64, cs: f64| {
-                let (f0, f1) = (&fit0[j], &fit1[j]);
-                for m in 0..SUMS {
-                    let trig = if SUM_USES_SINE[m] { sn } else { cs };
-                    s0[m] += trig * f64::from(f0[m]);
-                    s1[m] += trig * f64::from(f1[m]);
-                }
-            };
-            if has_table {
-                let base = (wet_index * HEADING_NODES + node) * n;
-                let (row0, row1) = (
-                    &run.table[base..base + n],
-                    &run.table[base + n..base + 2 * n],
-                );
-                let mut acc0 = [0.0f64; 6];
-                let mut acc1 = [0.0f64; 6];
-                for j in 0..n {
-                    let theta = omega[j] * t_s - k[j] * xi + phase[j];
-                    let (sn, cs) = theta.sin_cos();
-                    add_fits(j, sn, cs);
-                    let (t0, t1) = (&row0[j], &row1[j]);
-                    for m in 0..6 {
-                        acc0[m] += cs * f64::from(t0[2 * m]) - sn * f64::from(t0[2 * m + 1]);
-                        acc1[m] += cs * f64::from(t1[2 * m]) - sn * f64::from(t1[2 * m + 1]);
-                    }
-                }
-                for m in 0..6 {
-                    exact[m] = wave_scale * parity[m] * lerp(acc0[m], acc1[m]);
-                }
-                wet_index += 1;
-            } else {
-                for j in 0..n {
-                    let theta = omega[j] * t_s - k[j] * xi + phase[j];
-                    let (sn, cs) = theta.sin_cos();
-                    add_fits(j, sn, cs);
-                }
-            }
-            let sums: [f64; SUMS] = std::array::from_fn(|m| wave_scale * lerp(s0[m], s1[m]));
+            let has_table = !st.contour.is_empty();
+            let (raw_sums, raw_exact) =
+                run.station_sums(self.simd, si, node, frac, t_s, xi, has_table);
+            let sums: [f64; SUMS] = raw_sums.map(|v| wave_scale * v);
             let field = LocalField::from_sums(&sums, h_now);
             let mut section = self.section_force(st, &place, &field);
             if has_table {
+                let exact: [f64; 6] =
+                    std::array::from_fn(|m| wave_scale * parity[m] * raw_exact[m]);
                 // E = (cos μ E_x, E_y, E_z, E_K, −x E_z + cos μ L_z, x E_y + cos μ L_y)
                 // minus the model's own first-order part at rest.
                 let correction = [
@@ -663,17 +649,28 @@ impl SectionalFroudeKrylov {
     }
 }
 
-/// A realisation prepared for [`SectionalFroudeKrylov`]: the components and, per wet
-/// station, heading node and component, the exact linear section force times the
-/// amplitude (6 complex values as f32 pairs: surge / cos μ, sway, heave, roll, pitch
-/// lever / cos μ, yaw lever / cos μ).
+/// A realisation prepared for [`SectionalFroudeKrylov`]: the components padded with
+/// zero amplitudes to a multiple of the lanes, and per station the columns of the hot
+/// loop (structure of arrays, one contiguous run of components per column).
 #[derive(Clone, Debug)]
 pub struct SectionalWaves {
     waves: PreparedWaves,
-    /// Per station, heading node and component: the amplitudes of the local field's
-    /// terms (module docs).
-    fits: Vec<[f32; SUMS]>,
-    table: Vec<[f32; 12]>,
+    /// Components after padding.
+    padded: usize,
+    /// ω, k and ε of the components, padded with zeros.
+    omega_rad_s: Vec<f64>,
+    wavenumber_per_m: Vec<f64>,
+    phase_rad: Vec<f64>,
+    /// `[((station · HEADING_NODES + node) · NODE_COLUMNS + column) · padded + j]`: the
+    /// field amplitudes and the exact linear section force ([`NODE_COLUMNS`]; zero for
+    /// the force of a station dry at rest).
+    node_columns: Vec<f32>,
+    /// `[(station · STATION_COLUMNS + column) · padded + j]`: κ₁, κ₂, κ.
+    station_columns: Vec<f32>,
+    /// The largest ω, k and |ε| of the components: the phase bound.
+    largest_omega_rad_s: f64,
+    largest_wavenumber_per_m: f64,
+    largest_phase_rad: f64,
 }
 
 impl SectionalWaves {
@@ -683,12 +680,173 @@ impl SectionalWaves {
         &self.waves
     }
 
-    /// Size of the correction table, bytes.
+    /// Size of the run's tables, bytes.
     #[must_use]
     pub fn table_bytes(&self) -> usize {
-        self.table.len() * std::mem::size_of::<[f32; 12]>()
-            + self.fits.len() * std::mem::size_of::<[f32; SUMS]>()
+        self.node_columns.len() * std::mem::size_of::<f32>()
+            + self.station_columns.len() * std::mem::size_of::<f32>()
     }
+
+    /// A bound on |θ_j| = |ω_j t − k_j ξ + ε_j| over the components, rad.
+    fn largest_phase_rad(&self, t_s: f64, xi: f64) -> f64 {
+        self.largest_omega_rad_s * t_s.abs()
+            + self.largest_wavenumber_per_m * xi.abs()
+            + self.largest_phase_rad
+    }
+
+    /// [`SectionalWaves::station_sums_on`] on the instruction set `simd`, or with the
+    /// platform's `sin_cos` where a phase could exceed the polynomial's reduction
+    /// limit (runs of years, or tens of thousands of kilometres).
+    #[allow(clippy::too_many_arguments)]
+    fn station_sums(
+        &self,
+        simd: Simd,
+        si: usize,
+        node: usize,
+        frac: f64,
+        t_s: f64,
+        xi: f64,
+        with_table: bool,
+    ) -> ([f64; SUMS], [f64; 6]) {
+        if self.largest_phase_rad(t_s, xi) > REDUCTION_LIMIT_RAD {
+            return self.station_sums_on::<Reference>(si, node, frac, t_s, xi, with_table);
+        }
+        #[cfg(target_arch = "x86_64")]
+        if simd == Simd::Avx2Fma {
+            // SAFETY: `simd` is Avx2Fma only when the CPU has AVX2 and FMA
+            // (`Simd::detect`, `SectionalFroudeKrylov::with_simd`), the only requirement
+            // of the call.
+            return unsafe { self.station_sums_avx2_fma(si, node, frac, t_s, xi, with_table) };
+        }
+        let _ = simd;
+        self.station_sums_on::<Plain>(si, node, frac, t_s, xi, with_table)
+    }
+
+    /// [`SectionalWaves::station_sums_on`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[inline(never)]
+    fn station_sums_avx2_fma(
+        &self,
+        si: usize,
+        node: usize,
+        frac: f64,
+        t_s: f64,
+        xi: f64,
+        with_table: bool,
+    ) -> ([f64; SUMS], [f64; 6]) {
+        self.station_sums_on::<Fused>(si, node, frac, t_s, xi, with_table)
+    }
+
+    /// The wave sums of station `si` (module docs: S₀ … S₉ of the local field, and the
+    /// six exact linear section forces), at |sin μ| between heading nodes `node` and
+    /// `node + 1` with weight `frac` on the upper, for the station's along-wave
+    /// coordinate `xi` (m) at time `t_s`; the table part only when `with_table`.
+    ///
+    /// θ_j = ω_j t − k_j ξ + ε_j; with c = cos θ_j, s = sin θ_j, the interpolated
+    /// amplitudes e = a A cos u and σ = a A k sinc u and the depth rates κ₁, κ₂, κ:
+    /// S₀ = Σ c e, S₂ = Σ c κ₁ e, S₃ = Σ c κ₂ e, S₅ = Σ s k e, S₇ = Σ s κ₁ k e,
+    /// S₈ = Σ s κ₂ k e, S₁ = Σ s σ, S₄ = Σ s κ σ, S₆ = Σ c k σ, S₉ = Σ c κ k σ, and the
+    /// forces Σ c Re E or −Σ s Im E ([`EXACT_IS_REAL`]). The components go in blocks
+    /// of [`LANES`], element-wise over fixed-size arrays (the compiler vectorises them),
+    /// each sum in [`LANES`] partial sums added in lane order at the end: a fixed
+    /// order, so a run is reproducible bit for bit. Allocation-free.
+    #[inline(always)]
+    fn station_sums_on<A: Arith>(
+        &self,
+        si: usize,
+        node: usize,
+        frac: f64,
+        t_s: f64,
+        xi: f64,
+        with_table: bool,
+    ) -> ([f64; SUMS], [f64; 6]) {
+        let p = self.padded;
+        let lower_base = (si * HEADING_NODES + node) * NODE_COLUMNS * p;
+        let node_data = &self.node_columns[lower_base..lower_base + 2 * NODE_COLUMNS * p];
+        let column =
+            |node: usize, c: usize| lanes32(&node_data[(node * NODE_COLUMNS + c) * p..][..p]);
+        let rates = &self.station_columns[si * STATION_COLUMNS * p..][..STATION_COLUMNS * p];
+        let rate = |c: usize| lanes32(&rates[c * p..][..p]);
+        let (omega, wavenumber, phase) = (
+            lanes64(&self.omega_rad_s),
+            lanes64(&self.wavenumber_per_m),
+            lanes64(&self.phase_rad),
+        );
+        let (e_lo, e_hi, s_lo, s_hi) = (column(0, 0), column(1, 0), column(0, 1), column(1, 1));
+        let (k1s, k2s, kappas) = (rate(0), rate(1), rate(2));
+        let exact_lo: [&[[f32; LANES]]; 6] = std::array::from_fn(|m| column(0, 2 + m));
+        let exact_hi: [&[[f32; LANES]]; 6] = std::array::from_fn(|m| column(1, 2 + m));
+        let lerp = |lo: f32, hi: f32| {
+            let lo = f64::from(lo);
+            A::mul_add(frac, f64::from(hi) - lo, lo)
+        };
+        let mut sums = [[0.0f64; LANES]; SUMS];
+        let mut exact = [[0.0f64; LANES]; 6];
+        for c in 0..p / LANES {
+            let (om, k, ph) = (&omega[c], &wavenumber[c], &phase[c]);
+            let mut sin = [0.0; LANES];
+            let mut cos = [0.0; LANES];
+            for l in 0..LANES {
+                let theta = A::mul_add(om[l], t_s, A::mul_add(-k[l], xi, ph[l]));
+                (sin[l], cos[l]) = A::sin_cos(theta);
+            }
+            let (e_lo, e_hi, s_lo, s_hi) = (&e_lo[c], &e_hi[c], &s_lo[c], &s_hi[c]);
+            let (k1, k2, kappa) = (&k1s[c], &k2s[c], &kappas[c]);
+            let mut ce = [0.0; LANES];
+            let mut ske = [0.0; LANES];
+            let mut ss = [0.0; LANES];
+            let mut cks = [0.0; LANES];
+            for l in 0..LANES {
+                let e = lerp(e_lo[l], e_hi[l]);
+                let sigma = lerp(s_lo[l], s_hi[l]);
+                ce[l] = cos[l] * e;
+                ske[l] = sin[l] * k[l] * e;
+                ss[l] = sin[l] * sigma;
+                cks[l] = cos[l] * k[l] * sigma;
+            }
+            for l in 0..LANES {
+                let (k1, k2, kappa) = (f64::from(k1[l]), f64::from(k2[l]), f64::from(kappa[l]));
+                sums[0][l] += ce[l];
+                sums[2][l] = A::mul_add(k1, ce[l], sums[2][l]);
+                sums[3][l] = A::mul_add(k2, ce[l], sums[3][l]);
+                sums[5][l] += ske[l];
+                sums[7][l] = A::mul_add(k1, ske[l], sums[7][l]);
+                sums[8][l] = A::mul_add(k2, ske[l], sums[8][l]);
+                sums[1][l] += ss[l];
+                sums[4][l] = A::mul_add(kappa, ss[l], sums[4][l]);
+                sums[6][l] += cks[l];
+                sums[9][l] = A::mul_add(kappa, cks[l], sums[9][l]);
+            }
+            if with_table {
+                for m in 0..6 {
+                    let (lo, hi) = (&exact_lo[m][c], &exact_hi[m][c]);
+                    let trig = if EXACT_IS_REAL[m] {
+                        cos
+                    } else {
+                        sin.map(|v| -v)
+                    };
+                    for l in 0..LANES {
+                        exact[m][l] = A::mul_add(trig[l], lerp(lo[l], hi[l]), exact[m][l]);
+                    }
+                }
+            }
+        }
+        let fold = |lanes: &[f64; LANES]| lanes.iter().fold(0.0, |a, v| a + v);
+        (sums.map(|l| fold(&l)), exact.map(|l| fold(&l)))
+    }
+}
+
+/// `v` as chunks of [`LANES`] (the remainder, empty for padded columns, dropped).
+#[inline(always)]
+fn lanes32(v: &[f32]) -> &[[f32; LANES]] {
+    v.as_chunks::<LANES>().0
+}
+
+/// `v` as chunks of [`LANES`] (the remainder dropped).
+#[inline(always)]
+fn lanes64(v: &[f64]) -> &[[f64; LANES]] {
+    v.as_chunks::<LANES>().0
 }
 
 impl WaveForce for SectionalFroudeKrylov {
@@ -943,6 +1101,9 @@ mod tests {
             let got = exact_section_force(&contour, k, s, z_ref, 1.0);
             for (m, (g, e)) in got.iter().zip(expected).enumerate() {
                 assert!(close(*g, e, 1e-11), "k {k} s {s} mode {m}: {g} vs {e}");
+                // The run's table keeps one part per DOF: the other is exactly zero.
+                let dropped = if EXACT_IS_REAL[m] { g.im } else { g.re };
+                assert_eq!(dropped, 0.0, "mode {m}");
             }
         }
     }
