@@ -183,6 +183,9 @@ pub enum Simd {
     Portable,
     /// AVX2 and FMA (x86-64, detected at run time), [`Fused`] arithmetic.
     Avx2Fma,
+    /// The platform's `f64::sin_cos` for every phasor and plain arithmetic
+    /// ([`Reference`]): slow, the reference of the tests (never detected).
+    Reference,
 }
 
 impl Simd {

@@ -58,38 +58,46 @@ fn models(ship: &Ship) -> (WettedHull, SectionalFroudeKrylov) {
     (hull, sectional)
 }
 
-/// The two builds of the sectional path's hot loop (`rollrisk::trig`): the portable one
-/// (plain multiply-adds) and, where the CPU has them, AVX2 + FMA (fused) give the same
-/// force within 1e-12 of its scale, in the seed's sea with the ship moving, and each is
-/// reproducible bit for bit.
+/// The builds of the sectional path's hot loop (`rollrisk::trig`): the reference (the
+/// platform's `sin_cos` of every station's phases), the portable one (polynomial
+/// sin/cos, plain multiply-adds, phasors walked along the stations) and, where the CPU
+/// has them, AVX2 + FMA (fused) give the same force within 1e-12 of its scale, in the
+/// seed's sea with the ship moving and turned, over 1000 s; each is reproducible bit
+/// for bit.
 #[test]
-fn inv_sectional_dispatch_paths_agree() {
+fn inv_sectional_phase_walk_matches_direct_phases() {
     use rollrisk::trig::Simd;
     let ship = ropax();
     let (_, sectional) = models(&ship);
+    let reference = sectional.clone().with_simd(Simd::Reference);
     let portable = sectional.clone().with_simd(Simd::Portable);
     let best = sectional.with_simd(Simd::detect());
     let sea = seed_sea(35f64.to_radians(), 3, ship.forces.hydrostatic.g_m_s2());
     let run = best.prepare_waves(&sea).unwrap();
     let weight = ship.forces.hydrostatic.weight_n();
+    let mut worst = 0.0f64;
     for i in 0..40 {
-        let t = 3.7 * f64::from(i);
-        let s = prescribed(&ship, t);
-        let (a, b) = (
-            dofs(&portable.force(&s, &run, t)),
-            dofs(&best.force(&s, &run, t)),
-        );
-        for m in 0..6 {
-            let scale = if m < 3 { weight } else { weight * ship.lpp_m };
-            assert!(
-                (a[m] - b[m]).abs() <= 1e-12 * scale,
-                "t {t} DOF {m}: {} vs {}",
-                a[m],
-                b[m]
-            );
+        let t = 25.3 * f64::from(i);
+        let mut s = prescribed(&ship, t);
+        s.eta[5] = 0.02 * f64::from(i);
+        let r = dofs(&reference.force(&s, &run, t));
+        for model in [&portable, &best] {
+            let f = dofs(&model.force(&s, &run, t));
+            for m in 0..6 {
+                let scale = if m < 3 { weight } else { weight * ship.lpp_m };
+                let d = (f[m] - r[m]).abs() / scale;
+                worst = worst.max(d);
+                assert!(
+                    d <= 1e-12,
+                    "t {t} DOF {m}: {} vs {} (reference)",
+                    f[m],
+                    r[m]
+                );
+            }
+            assert_eq!(dofs(&model.force(&s, &run, t)), f);
         }
-        assert_eq!(dofs(&best.force(&s, &run, t)), b);
     }
+    eprintln!("worst difference from the reference path: {worst:.2e} of the scale");
 }
 
 /// In calm water the sectional path is the calm-water hydrostatics: the same sections,

@@ -130,7 +130,7 @@ const FIELD_PARAMETERS: usize = 14;
 const SUMS: usize = 10;
 
 /// Components per lane block of the hot loop: the partial sums of each wave sum, and
-/// the padding of a run's components (two AVX2 registers of f64).
+/// the padding of a run's components (one AVX2 register of f64).
 const LANES: usize = 8;
 
 /// Columns of a run's table per station and heading node, each over the components:
@@ -253,6 +253,10 @@ struct Station {
     /// Depth over which the decay e^{−kZ} is fitted by 1 − κZ, m: the calm-water
     /// draught (at least a tenth of the deepest station's).
     fit_depth_m: f64,
+    /// The phase walk from the previous station: its spacing x_s − x_{s−1} (m; equal
+    /// spacings share one bit pattern) and whether it differs from the previous
+    /// station's (a new rotation); `None` for the first station.
+    walk_gap: Option<(f64, bool)>,
 }
 
 /// The sectional (default) path of gravity, buoyancy and Froude–Krylov force.
@@ -267,6 +271,8 @@ pub struct SectionalFroudeKrylov {
     trim_cos_sin: (f64, f64),
     /// The instruction set of the hot loop ([`crate::trig`]).
     simd: Simd,
+    /// Distance from the first to the last station, m (a bound on |ξ_s − ξ_0|).
+    hull_length_m: f64,
 }
 
 impl SectionalFroudeKrylov {
@@ -299,9 +305,25 @@ impl SectionalFroudeKrylov {
                     jacobian: [[0.0; 6]; FIELD_PARAMETERS],
                     fit_half_breadth_m,
                     fit_depth_m: keel_depth,
+                    walk_gap: None,
                 }
             })
             .collect();
+        // Spacings equal to 1e-12 m (round-off of the offsets' x minus the LCG) are
+        // taken as one, so that the walk reuses the rotation along evenly spaced
+        // stations; the walked positions then differ from the stations' by < 1e-10 m.
+        let mut previous: Option<(f64, f64)> = None; // (x, spacing)
+        for st in &mut stations {
+            if let Some((x_prev, gap_prev)) = previous {
+                let gap = st.x_m - x_prev;
+                let same = (gap - gap_prev).abs() <= 1e-12;
+                let gap = if same { gap_prev } else { gap };
+                st.walk_gap = Some((gap, !same));
+                previous = Some((st.x_m, gap));
+            } else {
+                previous = Some((st.x_m, f64::NAN));
+            }
+        }
         let deepest = stations.iter().map(|st| st.fit_depth_m).fold(0.0, f64::max);
         for st in &mut stations {
             st.fit_depth_m = st.fit_depth_m.max(0.1 * deepest).max(1e-3);
@@ -312,6 +334,10 @@ impl SectionalFroudeKrylov {
             wet: Vec::new(),
             trim_cos_sin: (pitch_eq.cos(), pitch_eq.sin()),
             simd: Simd::detect(),
+            hull_length_m: match (stations.first(), stations.last()) {
+                (Some(a), Some(b)) => (b.x_m - a.x_m).abs(),
+                _ => 0.0,
+            },
         };
         let place = Placement {
             xi_g_m: 0.0,
@@ -607,12 +633,33 @@ impl SectionalFroudeKrylov {
         let odd = if sin_mu < 0.0 { -1.0 } else { 1.0 };
         let parity = [1.0, odd, 1.0, odd, 1.0, odd];
 
+        // The phase walk (module docs, "Cost"): the along-wave coordinate of the station
+        // reference points is ξ_s = ξ_0 + (h_x + h_z tan θ₀)(x_s − x_0), linear in x_s,
+        // so along stations of equal spacing the phasors follow by one rotation each.
+        let along_per_x = h.x + h.z * sin_trim / cos_trim;
+        let xi_first = self.stations.first().map_or(0.0, |st| {
+            place.earth_xi_z(&Vector3::new(st.x_m, 0.0, st.z_ref_m)).0
+        });
+        let walk_allowed = self.simd != Simd::Reference
+            && run.padded <= WALK_COMPONENTS
+            && run.largest_phase_rad(t_s, xi_first.abs() + self.hull_length_m)
+                <= REDUCTION_LIMIT_RAD;
+        let mut walk = PhaseWalk::new();
         let mut total = [0.0f64; 6];
         for (si, st) in self.stations.iter().enumerate() {
-            let (xi, _) = place.earth_xi_z(&Vector3::new(st.x_m, 0.0, st.z_ref_m));
             let has_table = !st.contour.is_empty();
+            let step = match (walk_allowed, st.walk_gap) {
+                (true, Some((gap_m, new_gap))) => WalkStep::Rotate {
+                    shift_m: along_per_x * gap_m,
+                    new_gap,
+                },
+                _ => WalkStep::Start {
+                    t_s,
+                    xi_m: place.earth_xi_z(&Vector3::new(st.x_m, 0.0, st.z_ref_m)).0,
+                },
+            };
             let (raw_sums, raw_exact) =
-                run.station_sums(self.simd, si, node, frac, t_s, xi, has_table);
+                run.station_sums(self.simd, &mut walk, step, si, node, frac, has_table);
             let sums: [f64; SUMS] = raw_sums.map(|v| wave_scale * v);
             let field = LocalField::from_sums(&sums, h_now);
             let mut section = self.section_force(st, &place, &field);
@@ -687,39 +734,45 @@ impl SectionalWaves {
             + self.station_columns.len() * std::mem::size_of::<f32>()
     }
 
-    /// A bound on |θ_j| = |ω_j t − k_j ξ + ε_j| over the components, rad.
-    fn largest_phase_rad(&self, t_s: f64, xi: f64) -> f64 {
+    /// A bound on |θ_j| = |ω_j t − k_j ξ + ε_j| over the components for |ξ| ≤ `xi_m`,
+    /// rad.
+    fn largest_phase_rad(&self, t_s: f64, xi_m: f64) -> f64 {
         self.largest_omega_rad_s * t_s.abs()
-            + self.largest_wavenumber_per_m * xi.abs()
+            + self.largest_wavenumber_per_m * xi_m.abs()
             + self.largest_phase_rad
     }
 
-    /// [`SectionalWaves::station_sums_on`] on the instruction set `simd`, or with the
-    /// platform's `sin_cos` where a phase could exceed the polynomial's reduction
-    /// limit (runs of years, or tens of thousands of kilometres).
+    /// [`SectionalWaves::station_sums_on`] on the instruction set `simd`; with the
+    /// platform's `sin_cos` ([`Simd::Reference`]) also where a phase could exceed the
+    /// polynomial's reduction limit (runs of years, or tens of thousands of kilometres).
     #[allow(clippy::too_many_arguments)]
     fn station_sums(
         &self,
         simd: Simd,
+        walk: &mut PhaseWalk,
+        step: WalkStep,
         si: usize,
         node: usize,
         frac: f64,
-        t_s: f64,
-        xi: f64,
         with_table: bool,
     ) -> ([f64; SUMS], [f64; 6]) {
-        if self.largest_phase_rad(t_s, xi) > REDUCTION_LIMIT_RAD {
-            return self.station_sums_on::<Reference>(si, node, frac, t_s, xi, with_table);
+        let reference = match step {
+            WalkStep::Start { t_s, xi_m } => {
+                self.largest_phase_rad(t_s, xi_m) > REDUCTION_LIMIT_RAD
+            }
+            WalkStep::Rotate { .. } => false,
+        };
+        if simd == Simd::Reference || reference {
+            return self.station_sums_on::<Reference>(walk, step, si, node, frac, with_table);
         }
         #[cfg(target_arch = "x86_64")]
         if simd == Simd::Avx2Fma {
             // SAFETY: `simd` is Avx2Fma only when the CPU has AVX2 and FMA
             // (`Simd::detect`, `SectionalFroudeKrylov::with_simd`), the only requirement
             // of the call.
-            return unsafe { self.station_sums_avx2_fma(si, node, frac, t_s, xi, with_table) };
+            return unsafe { self.station_sums_avx2_fma(walk, step, si, node, frac, with_table) };
         }
-        let _ = simd;
-        self.station_sums_on::<Plain>(si, node, frac, t_s, xi, with_table)
+        self.station_sums_on::<Plain>(walk, step, si, node, frac, with_table)
     }
 
     /// [`SectionalWaves::station_sums_on`] compiled for AVX2 and FMA.
@@ -728,23 +781,26 @@ impl SectionalWaves {
     #[inline(never)]
     fn station_sums_avx2_fma(
         &self,
+        walk: &mut PhaseWalk,
+        step: WalkStep,
         si: usize,
         node: usize,
         frac: f64,
-        t_s: f64,
-        xi: f64,
         with_table: bool,
     ) -> ([f64; SUMS], [f64; 6]) {
-        self.station_sums_on::<Fused>(si, node, frac, t_s, xi, with_table)
+        self.station_sums_on::<Fused>(walk, step, si, node, frac, with_table)
     }
 
     /// The wave sums of station `si` (module docs: S₀ … S₉ of the local field, and the
     /// six exact linear section forces), at |sin μ| between heading nodes `node` and
-    /// `node + 1` with weight `frac` on the upper, for the station's along-wave
-    /// coordinate `xi` (m) at time `t_s`; the table part only when `with_table`.
+    /// `node + 1` with weight `frac` on the upper; the table part only when
+    /// `with_table`. The phasors e^{iθ_j} of the station come from `step`: computed
+    /// from θ_j = ω_j t − k_j ξ + ε_j (a start), or the previous station's turned by
+    /// e^{−i k_j Δξ} (a walk, [`PhaseWalk`]); runs of more than [`WALK_COMPONENTS`]
+    /// components are started at every station, a buffer's worth at a time.
     ///
-    /// θ_j = ω_j t − k_j ξ + ε_j; with c = cos θ_j, s = sin θ_j, the interpolated
-    /// amplitudes e = a A cos u and σ = a A k sinc u and the depth rates κ₁, κ₂, κ:
+    /// With c = cos θ_j, s = sin θ_j, the interpolated amplitudes e = a A cos u and
+    /// σ = a A k sinc u and the depth rates κ₁, κ₂, κ:
     /// S₀ = Σ c e, S₂ = Σ c κ₁ e, S₃ = Σ c κ₂ e, S₅ = Σ s k e, S₇ = Σ s κ₁ k e,
     /// S₈ = Σ s κ₂ k e, S₁ = Σ s σ, S₄ = Σ s κ σ, S₆ = Σ c k σ, S₉ = Σ c κ k σ, and the
     /// forces Σ c Re E or −Σ s Im E ([`EXACT_IS_REAL`]). The components go in blocks
@@ -754,11 +810,11 @@ impl SectionalWaves {
     #[inline(always)]
     fn station_sums_on<A: Arith>(
         &self,
+        walk: &mut PhaseWalk,
+        step: WalkStep,
         si: usize,
         node: usize,
         frac: f64,
-        t_s: f64,
-        xi: f64,
         with_table: bool,
     ) -> ([f64; SUMS], [f64; 6]) {
         let p = self.padded;
@@ -783,58 +839,123 @@ impl SectionalWaves {
         };
         let mut sums = [[0.0f64; LANES]; SUMS];
         let mut exact = [[0.0f64; LANES]; 6];
-        for c in 0..p / LANES {
-            let (om, k, ph) = (&omega[c], &wavenumber[c], &phase[c]);
-            let mut sin = [0.0; LANES];
-            let mut cos = [0.0; LANES];
-            for l in 0..LANES {
-                let theta = A::mul_add(om[l], t_s, A::mul_add(-k[l], xi, ph[l]));
-                (sin[l], cos[l]) = A::sin_cos(theta);
-            }
-            let (e_lo, e_hi, s_lo, s_hi) = (&e_lo[c], &e_hi[c], &s_lo[c], &s_hi[c]);
-            let (k1, k2, kappa) = (&k1s[c], &k2s[c], &kappas[c]);
-            let mut ce = [0.0; LANES];
-            let mut ske = [0.0; LANES];
-            let mut ss = [0.0; LANES];
-            let mut cks = [0.0; LANES];
-            for l in 0..LANES {
-                let e = lerp(e_lo[l], e_hi[l]);
-                let sigma = lerp(s_lo[l], s_hi[l]);
-                ce[l] = cos[l] * e;
-                ske[l] = sin[l] * k[l] * e;
-                ss[l] = sin[l] * sigma;
-                cks[l] = cos[l] * k[l] * sigma;
-            }
-            for l in 0..LANES {
-                let (k1, k2, kappa) = (f64::from(k1[l]), f64::from(k2[l]), f64::from(kappa[l]));
-                sums[0][l] += ce[l];
-                sums[2][l] = A::mul_add(k1, ce[l], sums[2][l]);
-                sums[3][l] = A::mul_add(k2, ce[l], sums[3][l]);
-                sums[5][l] += ske[l];
-                sums[7][l] = A::mul_add(k1, ske[l], sums[7][l]);
-                sums[8][l] = A::mul_add(k2, ske[l], sums[8][l]);
-                sums[1][l] += ss[l];
-                sums[4][l] = A::mul_add(kappa, ss[l], sums[4][l]);
-                sums[6][l] += cks[l];
-                sums[9][l] = A::mul_add(kappa, cks[l], sums[9][l]);
-            }
-            if with_table {
-                for m in 0..6 {
-                    let (lo, hi) = (&exact_lo[m][c], &exact_hi[m][c]);
-                    let trig = if EXACT_IS_REAL[m] {
-                        cos
-                    } else {
-                        sin.map(|v| -v)
-                    };
-                    for l in 0..LANES {
-                        exact[m][l] = A::mul_add(trig[l], lerp(lo[l], hi[l]), exact[m][l]);
+        let blocks = p / LANES;
+        let per_buffer = WALK_COMPONENTS / LANES;
+        let mut buffer_start = 0;
+        while buffer_start < blocks {
+            let buffer_blocks = per_buffer.min(blocks - buffer_start);
+            let range = buffer_start..buffer_start + buffer_blocks;
+            match step {
+                WalkStep::Start { t_s, xi_m } => {
+                    for (b, c) in range.clone().enumerate() {
+                        let (om, k, ph) = (&omega[c], &wavenumber[c], &phase[c]);
+                        let (cos, sin) = (&mut walk.cos[b], &mut walk.sin[b]);
+                        for l in 0..LANES {
+                            let theta = A::mul_add(om[l], t_s, A::mul_add(-k[l], xi_m, ph[l]));
+                            (sin[l], cos[l]) = A::sin_cos(theta);
+                        }
+                    }
+                }
+                WalkStep::Rotate { shift_m, new_gap } => {
+                    for (b, c) in range.clone().enumerate() {
+                        let k = &wavenumber[c];
+                        let (rot_cos, rot_sin) = (&mut walk.rot_cos[b], &mut walk.rot_sin[b]);
+                        if new_gap {
+                            for l in 0..LANES {
+                                (rot_sin[l], rot_cos[l]) = A::sin_cos(-k[l] * shift_m);
+                            }
+                        }
+                        let (cos, sin) = (&mut walk.cos[b], &mut walk.sin[b]);
+                        for l in 0..LANES {
+                            let (c0, s0) = (cos[l], sin[l]);
+                            cos[l] = A::mul_add(c0, rot_cos[l], -(s0 * rot_sin[l]));
+                            sin[l] = A::mul_add(s0, rot_cos[l], c0 * rot_sin[l]);
+                        }
                     }
                 }
             }
+            // Two passes over the buffer, the field sums then the table, so that each
+            // pass's partial sums stay in registers.
+            for (b, c) in range.clone().enumerate() {
+                let k = &wavenumber[c];
+                let (cos, sin) = (&walk.cos[b], &walk.sin[b]);
+                let (e_lo, e_hi, s_lo, s_hi) = (&e_lo[c], &e_hi[c], &s_lo[c], &s_hi[c]);
+                let (k1, k2, kappa) = (&k1s[c], &k2s[c], &kappas[c]);
+                for l in 0..LANES {
+                    let e = lerp(e_lo[l], e_hi[l]);
+                    let sigma = lerp(s_lo[l], s_hi[l]);
+                    let ce = cos[l] * e;
+                    let ske = sin[l] * k[l] * e;
+                    let ss = sin[l] * sigma;
+                    let cks = cos[l] * k[l] * sigma;
+                    let (k1, k2, kappa) = (f64::from(k1[l]), f64::from(k2[l]), f64::from(kappa[l]));
+                    sums[0][l] += ce;
+                    sums[2][l] = A::mul_add(k1, ce, sums[2][l]);
+                    sums[3][l] = A::mul_add(k2, ce, sums[3][l]);
+                    sums[5][l] += ske;
+                    sums[7][l] = A::mul_add(k1, ske, sums[7][l]);
+                    sums[8][l] = A::mul_add(k2, ske, sums[8][l]);
+                    sums[1][l] += ss;
+                    sums[4][l] = A::mul_add(kappa, ss, sums[4][l]);
+                    sums[6][l] += cks;
+                    sums[9][l] = A::mul_add(kappa, cks, sums[9][l]);
+                }
+            }
+            if with_table {
+                for (b, c) in range.enumerate() {
+                    let (cos, sin) = (&walk.cos[b], &walk.sin[b]);
+                    for m in 0..6 {
+                        let (lo, hi) = (&exact_lo[m][c], &exact_hi[m][c]);
+                        let real = EXACT_IS_REAL[m];
+                        for l in 0..LANES {
+                            let trig = if real { cos[l] } else { -sin[l] };
+                            exact[m][l] = A::mul_add(trig, lerp(lo[l], hi[l]), exact[m][l]);
+                        }
+                    }
+                }
+            }
+            buffer_start += buffer_blocks;
         }
         let fold = |lanes: &[f64; LANES]| lanes.iter().fold(0.0, |a, v| a + v);
         (sums.map(|l| fold(&l)), exact.map(|l| fold(&l)))
     }
+}
+
+/// Components whose phasors the walk keeps (on the stack, 16 KB).
+const WALK_COMPONENTS: usize = 512;
+
+/// The phasors e^{iθ_j} of the current station and the rotation e^{−i k_j Δξ} of the
+/// current station spacing, over (up to) [`WALK_COMPONENTS`] components in lane
+/// blocks. Along stations of equal spacing each station costs one complex multiply per
+/// component instead of a sine and cosine; the rounding of the repeated products
+/// grows like √(stations) ulp (`inv_sectional_phase_walk_matches_direct_phases`).
+struct PhaseWalk {
+    cos: [[f64; LANES]; WALK_COMPONENTS / LANES],
+    sin: [[f64; LANES]; WALK_COMPONENTS / LANES],
+    rot_cos: [[f64; LANES]; WALK_COMPONENTS / LANES],
+    rot_sin: [[f64; LANES]; WALK_COMPONENTS / LANES],
+}
+
+impl PhaseWalk {
+    fn new() -> Self {
+        let zero = [[0.0; LANES]; WALK_COMPONENTS / LANES];
+        Self {
+            cos: zero,
+            sin: zero,
+            rot_cos: zero,
+            rot_sin: zero,
+        }
+    }
+}
+
+/// How a station's phasors are found.
+#[derive(Clone, Copy, Debug)]
+enum WalkStep {
+    /// From the phases at time `t_s` and along-wave coordinate `xi_m`.
+    Start { t_s: f64, xi_m: f64 },
+    /// The previous station's, turned by e^{−i k Δξ}, Δξ = `shift_m`; `new_gap`: the
+    /// spacing differs from the previous station's, so the rotation is recomputed.
+    Rotate { shift_m: f64, new_gap: bool },
 }
 
 /// `v` as chunks of [`LANES`] (the remainder, empty for padded columns, dropped).
