@@ -17,6 +17,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use rollrisk::commands::simulate::{execute, prepare};
 use rollrisk::forces::seaway::FroudeKrylovModel;
 use rollrisk::forces::{Actuators, ForceModel};
+use rollrisk::trig::{Arith, Fused, Plain, Simd};
 
 fn repo(path: &str) -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
@@ -32,6 +33,60 @@ fn phasor_floor(omega: &[f64], k: &[f64], a: &[f64], eps: &[f64], xi: &[f64], t:
         }
     }
     sum
+}
+
+/// The same sum with the engine's branch-free sin/cos ([`rollrisk::trig`]), as the
+/// force model dispatches it: the vectorised floor.
+fn phasor_floor_polynomial<A: Arith>(
+    omega: &[f64],
+    k: &[f64],
+    a: &[f64],
+    eps: &[f64],
+    xi: &[f64],
+    t: f64,
+) -> f64 {
+    // Lane blocks of 4 (the remainder, 2 of 150 components, dropped: a floor).
+    let (omega, k, a, eps) = (
+        omega.as_chunks::<4>().0,
+        k.as_chunks::<4>().0,
+        a.as_chunks::<4>().0,
+        eps.as_chunks::<4>().0,
+    );
+    let mut sum = 0.0;
+    for &x in xi {
+        let mut lanes = [0.0; 4];
+        for (((w, k), a), e) in omega.iter().zip(k).zip(a).zip(eps) {
+            for l in 0..4 {
+                let (s, c) = A::sin_cos(A::mul_add(w[l], t, A::mul_add(-k[l], x, e[l])));
+                lanes[l] += a[l] * c + 1e-3 * s;
+            }
+        }
+        sum += lanes.iter().sum::<f64>();
+    }
+    sum
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn phasor_floor_avx2_fma(
+    omega: &[f64],
+    k: &[f64],
+    a: &[f64],
+    eps: &[f64],
+    xi: &[f64],
+    t: f64,
+) -> f64 {
+    phasor_floor_polynomial::<Fused>(omega, k, a, eps, xi, t)
+}
+
+/// The vectorised floor on the best instruction set of this CPU.
+fn vector_floor(omega: &[f64], k: &[f64], a: &[f64], eps: &[f64], xi: &[f64], t: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if Simd::detect() == Simd::Avx2Fma {
+        // SAFETY: the CPU has AVX2 and FMA (Simd::detect).
+        return unsafe { phasor_floor_avx2_fma(omega, k, a, eps, xi, t) };
+    }
+    phasor_floor_polynomial::<Plain>(omega, k, a, eps, xi, t)
 }
 
 fn seaway(c: &mut Criterion) {
@@ -83,11 +138,25 @@ fn seaway(c: &mut Criterion) {
         ));
     }
     let floor_s = t0.elapsed().as_secs_f64() / f64::from(reps);
+    let t0 = Instant::now();
+    for i in 0..reps {
+        black_box(vector_floor(
+            &waves.omega_rad_s,
+            &waves.wavenumber_per_m,
+            &waves.amplitude_m,
+            &waves.phase_rad,
+            black_box(&xi),
+            100.0 + f64::from(i) * 0.05,
+        ));
+    }
+    let vector_floor_s = t0.elapsed().as_secs_f64() / f64::from(reps);
     eprintln!(
-        "force evaluation {:.1} µs; floor ({stations} stations × {n} components phasors) {:.1} µs; ratio {:.2}",
+        "force evaluation {:.1} µs; floor ({stations} stations × {n} components phasors) with std sin_cos {:.1} µs (ratio {:.2}), vectorised {:.1} µs (ratio {:.2})",
         1e6 * force_s,
         1e6 * floor_s,
-        force_s / floor_s
+        force_s / floor_s,
+        1e6 * vector_floor_s,
+        force_s / vector_floor_s
     );
 
     let mut group = c.benchmark_group("seaway");
@@ -97,6 +166,18 @@ fn seaway(c: &mut Criterion) {
     group.bench_function("phasor_floor", |b| {
         b.iter(|| {
             phasor_floor(
+                &waves.omega_rad_s,
+                &waves.wavenumber_per_m,
+                &waves.amplitude_m,
+                &waves.phase_rad,
+                black_box(&xi),
+                100.0,
+            )
+        })
+    });
+    group.bench_function("phasor_floor_vectorised", |b| {
+        b.iter(|| {
+            vector_floor(
                 &waves.omega_rad_s,
                 &waves.wavenumber_per_m,
                 &waves.amplitude_m,
