@@ -38,12 +38,16 @@ pub fn default_strip_frequencies() -> Vec<f64> {
     (1..=100).map(|i| 0.05 * f64::from(i)).collect()
 }
 
-/// The relative headings of the built-in strip theory's excitation: 0° to 345° by 15°
-/// (the time-domain diffraction force interpolates between them, wrapping at 360°).
+/// The relative headings of the built-in strip theory's excitation: 0° to 357.5° by
+/// 2.5° (the time-domain diffraction force and the frequency-domain response interpolate
+/// linearly between them, wrapping at 360°). The excitation of a ship of length L turns
+/// in heading like e^{−ik(L/2) cos μ} at its ends: linear interpolation over 15° erred by
+/// up to 12 % of a DOF's peak over the headings at ω = 0.85 rad/s and 22 % at 1 rad/s
+/// for the RoPax (k L/2 ≈ 6 and 8); over 2.5° by 0.4 % and 0.8 % (1.5 % at 1.2 rad/s).
 #[must_use]
 pub fn default_strip_headings_rad() -> Vec<f64> {
-    (0..24)
-        .map(|i| (15.0 * f64::from(i)).to_radians())
+    (0..144)
+        .map(|i| (2.5 * f64::from(i)).to_radians())
         .collect()
 }
 

@@ -405,6 +405,7 @@ impl StripModel {
         ),
         crate::error::HydroError,
     > {
+        use super::strip_excitation::{SectionIntegrals, mirrored_diffraction};
         use rayon::prelude::*;
         use rustfft::num_complex::Complex64;
         let err = |e: super::frank::FrankError| crate::error::HydroError::Strip(e.to_string());
@@ -443,48 +444,91 @@ impl StripModel {
             (o.rho_kg_m3, o.g_m_s2)
         };
         type Pair = ([Complex64; 6], [Complex64; 6]);
+        // The section integrals depend on the heading through |sin μ| only (the port side
+        // by the mirror image) and, for the diffraction, on the encounter frequency: they
+        // are computed once per frequency for each distinct pair, and only the phase
+        // along the ship is formed per heading.
+        let same = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + a.abs());
         let per_frequency: Vec<Vec<Pair>> = omega_rad_s
             .par_iter()
             .map(|&w| {
                 let k = w * w / g;
+                let mut froude_krylov: Vec<(f64, Vec<SectionIntegrals>)> = Vec::new();
+                let mut diffraction: Vec<(f64, f64, bool, Vec<[Complex64; 3]>)> = Vec::new();
                 headings_rad
                     .iter()
                     .map(|&mu| {
                         let (s, c) = mu.sin_cos();
+                        let s_abs = s.abs();
                         let omega_e = w - k * speed_m_s * c;
                         let held = omega_e
                             .abs()
                             .clamp(omega_rad_s[0], omega_rad_s[omega_rad_s.len() - 1]);
-                        let b = super::rao::GridBracket::frequency(omega_rad_s, held)
-                            .map_err(|e| crate::error::HydroError::Strip(e.to_string()))?;
-                        let (lo, hi, t) = (b.lower(), b.upper(), b.upper_weight());
                         let conjugate = omega_e < 0.0;
-                        let diffraction: Vec<[Complex64; 3]> = stations
+                        let fk = match froude_krylov.iter().position(|e| same(e.0, s_abs)) {
+                            Some(i) => i,
+                            None => {
+                                let ints = stations
+                                    .iter()
+                                    .map(|st| SectionIntegrals::new(st, k, s_abs))
+                                    .collect();
+                                froude_krylov.push((s_abs, ints));
+                                froude_krylov.len() - 1
+                            }
+                        };
+                        let found = diffraction
                             .iter()
-                            .enumerate()
-                            .map(|(n, st)| {
-                                let at = |f: usize| {
-                                    super::strip_excitation::diffraction_2d(
-                                        &st.panels,
-                                        &solutions[f][n].1,
-                                        k,
-                                        s,
-                                        st.roll_axis_z_m,
-                                        conjugate,
-                                    )
-                                };
-                                let (d_lo, d_hi) = (at(lo), at(hi));
-                                std::array::from_fn(|m| d_lo[m] * (1.0 - t) + d_hi[m] * t)
+                            .position(|e| same(e.0, s_abs) && same(e.1, held) && e.2 == conjugate);
+                        let di = match found {
+                            Some(i) => i,
+                            None => {
+                                let b = super::rao::GridBracket::frequency(omega_rad_s, held)
+                                    .map_err(|e| crate::error::HydroError::Strip(e.to_string()))?;
+                                let (lo, hi, t) = (b.lower(), b.upper(), b.upper_weight());
+                                let d: Vec<[Complex64; 3]> = stations
+                                    .iter()
+                                    .enumerate()
+                                    .map(|(n, st)| {
+                                        let at = |f: usize| {
+                                            super::strip_excitation::diffraction_2d(
+                                                &st.panels,
+                                                &solutions[f][n].1,
+                                                k,
+                                                s_abs,
+                                                st.roll_axis_z_m,
+                                                conjugate,
+                                            )
+                                        };
+                                        if t <= 0.0 {
+                                            at(lo)
+                                        } else if t >= 1.0 {
+                                            at(hi)
+                                        } else {
+                                            let (d_lo, d_hi) = (at(lo), at(hi));
+                                            std::array::from_fn(|m| {
+                                                d_lo[m] * (1.0 - t) + d_hi[m] * t
+                                            })
+                                        }
+                                    })
+                                    .collect();
+                                diffraction.push((s_abs, held, conjugate, d));
+                                diffraction.len() - 1
+                            }
+                        };
+                        let integrals: Vec<_> = froude_krylov[fk]
+                            .1
+                            .iter()
+                            .zip(&diffraction[di].3)
+                            .map(|(f, d)| {
+                                if s < 0.0 {
+                                    (f.mirrored(), mirrored_diffraction(d))
+                                } else {
+                                    (*f, *d)
+                                }
                             })
                             .collect();
                         Ok(super::strip_excitation::ship_excitation(
-                            &stations,
-                            &diffraction,
-                            w,
-                            mu,
-                            speed_m_s,
-                            rho,
-                            g,
+                            &stations, &integrals, w, mu, speed_m_s, rho, g,
                         ))
                     })
                     .collect::<Result<Vec<Pair>, crate::error::HydroError>>()

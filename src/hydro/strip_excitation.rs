@@ -252,15 +252,62 @@ pub struct ExcitationStation {
     pub roll_axis_z_m: f64,
 }
 
+/// The Froude–Krylov integrals of one station that depend on the heading only through
+/// s = sin μ: [`froude_krylov_2d`], [`wave_weighted_area`] and [`surge_force_moments`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SectionIntegrals {
+    /// F_j (sway, heave, roll), m (roll: m²).
+    pub froude_krylov: [Complex64; 3],
+    /// A_k, m².
+    pub area_m2: f64,
+    /// [Z_k, Y_k], m³.
+    pub moments: [Complex64; 2],
+}
+
+impl SectionIntegrals {
+    /// The integrals of `station` at wavenumber `k_per_m` and s = `sin_mu`.
+    #[must_use]
+    pub fn new(station: &ExcitationStation, k_per_m: f64, sin_mu: f64) -> Self {
+        let (p, z) = (&station.panels, station.roll_axis_z_m);
+        Self {
+            froude_krylov: froude_krylov_2d(p, k_per_m, sin_mu, z),
+            area_m2: wave_weighted_area(p, k_per_m, sin_mu),
+            moments: surge_force_moments(p, k_per_m, sin_mu, z),
+        }
+    }
+
+    /// The same integrals at −s: the mirror image y → −y of the symmetric section keeps
+    /// the integrals even in y (heave, A_k, Z_k) and changes the sign of the odd ones
+    /// (sway, roll, Y_k).
+    #[must_use]
+    pub fn mirrored(&self) -> Self {
+        let [f2, f3, f4] = self.froude_krylov;
+        Self {
+            froude_krylov: [-f2, f3, -f4],
+            area_m2: self.area_m2,
+            moments: [self.moments[0], -self.moments[1]],
+        }
+    }
+}
+
+/// [`diffraction_2d`] at −s from its value at s: heave is even in y, sway and roll odd
+/// (the potentials of a symmetric section have the parity of their modes).
+#[must_use]
+pub fn mirrored_diffraction(d: &[Complex64; 3]) -> [Complex64; 3] {
+    [-d[0], d[1], -d[2]]
+}
+
 /// Froude–Krylov and diffraction force on the ship per unit wave amplitude at wave
 /// frequency `omega_rad_s`, relative heading `heading_rad`, speed `speed_m_s`, from the
-/// stations and the 2D diffraction integrals `diffraction[station]` (already evaluated
-/// at the encounter frequency); returns `(froude_krylov, diffraction)` 6-vectors,
-/// N/m and N·m/m, relative to the elevation at the CG (module docs).
+/// stations and, per station, its Froude–Krylov integrals at sin μ ([`SectionIntegrals`])
+/// with its 2D diffraction integrals ([`diffraction_2d`], already evaluated at the
+/// encounter frequency) in `integrals`; returns `(froude_krylov,
+/// diffraction)` 6-vectors, N/m and N·m/m, relative to the elevation at the CG (module
+/// docs).
 #[must_use]
 pub fn ship_excitation(
     stations: &[ExcitationStation],
-    diffraction: &[[Complex64; 3]],
+    integrals: &[(SectionIntegrals, [Complex64; 3])],
     omega_rad_s: f64,
     heading_rad: f64,
     speed_m_s: f64,
@@ -268,27 +315,26 @@ pub fn ship_excitation(
     g_m_s2: f64,
 ) -> ([Complex64; 6], [Complex64; 6]) {
     let k = omega_rad_s * omega_rad_s / g_m_s2;
-    let (s, c) = heading_rad.sin_cos();
+    let c = heading_rad.cos();
     let omega_e = omega_rad_s - k * speed_m_s * c;
     let i = Complex64::new(0.0, 1.0);
     let mut fk = [Complex64::new(0.0, 0.0); 6];
     let mut diff = [Complex64::new(0.0, 0.0); 6];
-    for (station, d2) in stations.iter().zip(diffraction) {
+    for (station, (ints, d2)) in stations.iter().zip(integrals) {
         let x = station.x_m;
         let phase = Complex64::from_polar(station.weight_m, -k * x * c);
-        let f2 = froude_krylov_2d(&station.panels, k, s, station.roll_axis_z_m);
-        let f = f2.map(|v| -rho_kg_m3 * g_m_s2 * phase * v);
+        let f = ints.froude_krylov.map(|v| -rho_kg_m3 * g_m_s2 * phase * v);
         let g = d2.map(|v| -rho_kg_m3 * omega_rad_s * phase * v);
         let (sway, heave, roll) = (
             SectionMode::Sway as usize,
             SectionMode::Heave as usize,
             SectionMode::Roll as usize,
         );
-        fk[0] += i * k * c * rho_kg_m3 * g_m_s2 * phase * wave_weighted_area(&station.panels, k, s);
+        fk[0] += i * k * c * rho_kg_m3 * g_m_s2 * phase * ints.area_m2;
         fk[1] += f[sway];
         fk[2] += f[heave];
         fk[3] += f[roll];
-        let [zk, yk] = surge_force_moments(&station.panels, k, s, station.roll_axis_z_m);
+        let [zk, yk] = ints.moments;
         let surge_gradient = i * k * c * rho_kg_m3 * g_m_s2 * phase;
         fk[4] += -x * f[heave] + surge_gradient * zk;
         fk[5] += x * f[sway] - surge_gradient * yk;
@@ -438,6 +484,54 @@ mod tests {
             "worst Haskind mismatch {:.2} %",
             100.0 * worst
         );
+    }
+
+    /// The integrals at −sin μ are the mirrored ones at sin μ (the RoPax midship
+    /// section, roll about a point below the waterline).
+    #[test]
+    fn inv_integrals_at_port_headings_are_mirrored() {
+        let contour = crate::hydro::frank::tests::ropax_midship(24);
+        let sec = section(&contour);
+        let station = ExcitationStation {
+            x_m: 0.0,
+            weight_m: 1.0,
+            panels: sec.panels(),
+            roll_axis_z_m: -4.8,
+        };
+        let omega = 0.9;
+        let (_, pot) = sec.solution(omega).unwrap();
+        let k = omega * omega / G;
+        for s in [0.3, 0.65, 1.0] {
+            let plus = SectionIntegrals::new(&station, k, s).mirrored();
+            let minus = SectionIntegrals::new(&station, k, -s);
+            let close = |a: Complex64, b: Complex64| (a - b).norm() <= 1e-12 * (1.0 + b.norm());
+            for m in 0..3 {
+                assert!(
+                    close(plus.froude_krylov[m], minus.froude_krylov[m]),
+                    "F{m} at {s}"
+                );
+            }
+            assert!((plus.area_m2 - minus.area_m2).abs() <= 1e-12 * minus.area_m2.abs());
+            for m in 0..2 {
+                assert!(
+                    close(plus.moments[m], minus.moments[m]),
+                    "moment {m} at {s}"
+                );
+            }
+            let d_plus = mirrored_diffraction(&diffraction_2d(
+                &station.panels,
+                &pot,
+                k,
+                s,
+                station.roll_axis_z_m,
+                false,
+            ));
+            let d_minus =
+                diffraction_2d(&station.panels, &pot, k, -s, station.roll_axis_z_m, false);
+            for m in 0..3 {
+                assert!(close(d_plus[m], d_minus[m]), "D{m} at {s}");
+            }
+        }
     }
 
     /// Long waves: the heave force tends to the hydrostatic −ρgB (upward under a crest)
