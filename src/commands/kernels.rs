@@ -43,7 +43,7 @@ pub fn default_strip_frequencies() -> Vec<f64> {
 /// linearly between them, wrapping at 360°). The excitation of a ship of length L turns
 /// in heading like e^{−ik(L/2) cos μ} at its ends: linear interpolation over 15° erred by
 /// up to 12 % of a DOF's peak over the headings at ω = 0.85 rad/s and 22 % at 1 rad/s
-/// for the RoPax (k L/2 ≈ 6 and 8); over 2.5° by 0.4 % and 0.8 % (1.5 % at 1.2 rad/s).
+/// for the RoPax (k L/2 ≈ 6 and 8); over 2.5° by 0.4 % and 1.1 % (1.8 % at 1.2 rad/s).
 #[must_use]
 pub fn default_strip_headings_rad() -> Vec<f64> {
     (0..144)
