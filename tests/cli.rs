@@ -756,7 +756,7 @@ fn kernels_writes_tables_and_figure() {
             "diff_im"
         ]
     );
-    assert_eq!(w.len(), 100 * 24 * 6);
+    assert_eq!(w.len(), 100 * 144 * 6);
     let n = (0..w.len())
         .find(|&n| w[n] == w[0] && (heading[n] - 180.0).abs() < 1e-9 && n % 6 == 2)
         .unwrap();
