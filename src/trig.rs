@@ -15,16 +15,17 @@
 //! and the quadrant's swap and signs by selection.
 //!
 //! Accuracy: within 2 ulp of 1 (4.4e-16 absolute) of the correctly rounded values for
-//! |θ| ≤ [`REDUCTION_LIMIT_RAD`] (`tests` below, against `f64::sin_cos`), with plain and
-//! with fused multiply-adds. Beyond it the slice function falls back to `f64::sin_cos`
-//! for the whole slice.
+//! |θ| ≤ [`REDUCTION_LIMIT_RAD`](crate::trig::REDUCTION_LIMIT_RAD) (`tests` below,
+//! against `f64::sin_cos`), with plain and with fused multiply-adds. Beyond it the
+//! slice function falls back to `f64::sin_cos` for the whole slice.
 //!
 //! ## Instruction sets
-//! The hot loops are generic over [`Arith`]: [`Plain`] multiplies and adds, or
-//! [`Fused`] multiply-adds (one rounding). [`Simd::detect`] chooses once, at run time
-//! (`is_x86_feature_detected!`), between the portable build with plain arithmetic
-//! (SSE2 on x86-64, whatever the target has elsewhere) and a build for AVX2 + FMA with
-//! fused arithmetic; a caller compiles its loop for the latter in a
+//! The hot loops are generic over [`Arith`](crate::trig::Arith):
+//! [`Plain`](crate::trig::Plain) multiplies and adds, or [`Fused`](crate::trig::Fused)
+//! multiply-adds (one rounding). [`Simd::detect`](crate::trig::Simd::detect) chooses
+//! once, at run time (`is_x86_feature_detected!`), between the portable build with
+//! plain arithmetic (SSE2 on x86-64, whatever the target has elsewhere) and a build for
+//! AVX2 + FMA with fused arithmetic; a caller compiles its loop for the latter in a
 //! `#[target_feature(enable = "avx2,fma")]` function. The two paths differ in the last
 //! bits (a fused multiply-add rounds once); each is deterministic.
 //!
