@@ -119,37 +119,37 @@ fn seaway(c: &mut Criterion) {
     };
     let forces = &prepared.simulator.forces;
 
-    // The ratio, measured once here (criterion reports each figure as well).
+    // The ratio, measured once here (criterion reports each figure as well): seconds
+    // per call of `f` at 2000 times 0.05 s apart.
     let reps = 2000;
-    let t0 = Instant::now();
-    for i in 0..reps {
-        black_box(forces.evaluate(black_box(&state), &actuators, 100.0 + f64::from(i) * 0.05));
-    }
-    let force_s = t0.elapsed().as_secs_f64() / f64::from(reps);
-    let t0 = Instant::now();
-    for i in 0..reps {
-        black_box(phasor_floor(
+    let per_call = |f: &dyn Fn(f64) -> f64| {
+        let t0 = Instant::now();
+        for i in 0..reps {
+            black_box(f(100.0 + f64::from(i) * 0.05));
+        }
+        t0.elapsed().as_secs_f64() / f64::from(reps)
+    };
+    let force_s = per_call(&|t| forces.evaluate(black_box(&state), &actuators, t).force_n.x);
+    let floor_s = per_call(&|t| {
+        phasor_floor(
             &waves.omega_rad_s,
             &waves.wavenumber_per_m,
             &waves.amplitude_m,
             &waves.phase_rad,
             black_box(&xi),
-            100.0 + f64::from(i) * 0.05,
-        ));
-    }
-    let floor_s = t0.elapsed().as_secs_f64() / f64::from(reps);
-    let t0 = Instant::now();
-    for i in 0..reps {
-        black_box(vector_floor(
+            t,
+        )
+    });
+    let vector_floor_s = per_call(&|t| {
+        vector_floor(
             &waves.omega_rad_s,
             &waves.wavenumber_per_m,
             &waves.amplitude_m,
             &waves.phase_rad,
             black_box(&xi),
-            100.0 + f64::from(i) * 0.05,
-        ));
-    }
-    let vector_floor_s = t0.elapsed().as_secs_f64() / f64::from(reps);
+            t,
+        )
+    });
     eprintln!(
         "force evaluation {:.1} µs; floor ({stations} stations × {n} components phasors) with std sin_cos {:.1} µs (ratio {:.2}), vectorised {:.1} µs (ratio {:.2})",
         1e6 * force_s,
