@@ -20,7 +20,7 @@ expected = {
         "roll_sig_amp_deg": f64,
         **{f"upcross_{t}": i64 for t in thresholds},
         "capsized": boolean, "capsize_time_s": f64, "diverged": boolean,
-        "exposure_s": f64, "cpu_s": f64,
+        "max_lat_acc_m_s2": f64, "exposure_s": f64, "cpu_s": f64,
     }),
     "cells.parquet": (cells, {
         "speed_kn": f64, "heading_deg": f64, "t1_s": f64, "hs_m": f64,
@@ -28,7 +28,10 @@ expected = {
         **{k: f64 for t in thresholds for k in (
             f"p_exceed_{t}", f"p_exceed_{t}_lo", f"p_exceed_{t}_hi",
             f"rate_{t}_per_h", f"rate_{t}_per_h_lo", f"rate_{t}_per_h_hi")},
-        "expected_max_roll_deg": f64,
+        **{k: f64 for t in thresholds for k in (
+            f"rate_pot_{t}_per_h", f"rate_pot_{t}_per_h_lo", f"rate_pot_{t}_per_h_hi")},
+        "expected_max_roll_deg": f64, "pot_threshold_deg": f64, "pot_peaks": u64,
+        "pot_shape": f64, "pot_scale_deg": f64,
     }),
     "focusing.parquet": (cells, {
         "speed_kn": f64, "heading_deg": f64, "t1_s": f64, "hs_m": f64,
@@ -38,7 +41,8 @@ expected = {
     "imo.parquet": (cells, {
         "speed_kn": f64, "heading_deg": f64, "alpha_deg": f64, "t1_s": f64, "hs_m": f64,
         "te_s": f64, "tr_s": f64, "te_over_tw": f64, "wave_length_over_l": f64,
-        "hs_over_l": f64, "surf_riding_speed_limit_kn": f64, "p_dangerous": f64,
+        "hs_over_l": f64, "surf_riding_speed_limit_kn": f64, "failure_roll_deg": f64,
+        "p_dangerous": f64,
         "surf_riding": boolean, "successive_high_waves": boolean,
         "synchronous_rolling": boolean, "parametric_rolling": boolean,
         "imo_dangerous": boolean, "sim_dangerous": boolean, "agree": boolean,

@@ -14,14 +14,32 @@ enum Exit {
     Success = 0,
     Failure = 1,
     Config = 2,
+    Interrupted = 130,
 }
 
 fn report(e: &CommandError) -> Exit {
+    if let CommandError::Interrupted(message) = e {
+        eprintln!("rollrisk: {message}; resume with: {}", resume_command());
+        return Exit::Interrupted;
+    }
     eprintln!("rollrisk: error: {e}");
     match e {
         CommandError::Config(_) => Exit::Config,
         _ => Exit::Failure,
     }
+}
+
+/// This invocation with `--resume` (added once): the command that continues an
+/// interrupted study.
+fn resume_command() -> String {
+    let mut args: Vec<String> = std::env::args().collect();
+    if let Some(first) = args.first_mut() {
+        *first = "rollrisk".to_string();
+    }
+    if !args.iter().any(|a| a == "--resume") {
+        args.push("--resume".to_string());
+    }
+    args.join(" ")
 }
 
 /// Print to stdout; a closed pipe (e.g. `| head`) counts as success.
@@ -113,13 +131,19 @@ fn run(cli: Cli) -> Exit {
                 Err(e) => return report(&CommandError::Config(e)),
             };
             let out = out.unwrap_or_else(|| config.output.clone());
+            // Ctrl-C and SIGTERM: finish the runs in progress, keep them, start no other.
+            if let Err(e) = ctrlc::set_handler(run::request_stop) {
+                eprintln!(
+                    "rollrisk: warning: no Ctrl-C handler ({e}); an interrupt loses the runs in progress"
+                );
+            }
             if shard.1 > 1 {
                 return match run::run_shard(&config, &out, shard, resume, threads, !quiet) {
                     Ok(m) if !quiet => print_out(&format!(
-                        "run: shard {}/{}: {} cells done; wrote {}; merge the shard folders with: rollrisk merge DIR... --out DIR\n",
+                        "run: shard {}/{}: {} runs done; wrote {}; merge the shard folders with: rollrisk merge DIR... --out DIR\n",
                         m.shard,
                         m.shards,
-                        m.cells_done,
+                        m.runs_done,
                         out.display()
                     )),
                     Ok(_) => Exit::Success,

@@ -189,6 +189,28 @@ fn val_ropax_gz_closed_at_9_5m() {
     assert!(max60 <= 0.03, "max |GZ error| 0–60° = {max60} m");
 }
 
+/// The angle of vanishing stability (used by the Circ.1627 failure definition of a
+/// study) against the README's GZ table: closed at 9.5 m the tabulated GZ changes sign
+/// between 30° (0.215 m) and 35° (−0.167 m), at 32.8° by linear interpolation; closed at
+/// 15 m it is still 0.424 m at 60° and falling by about 0.33 m per 5°, so it vanishes
+/// beyond 60°.
+#[test]
+fn val_ropax_angle_of_vanishing_stability_against_the_gz_table() {
+    use rollrisk::hull::gz::angle_of_vanishing_stability_rad;
+    let open_deck = angle_of_vanishing_stability_rad(&ropax(9.5), VOLUME_M3, LCG_M, KG_M, X_MID_M)
+        .unwrap()
+        .unwrap()
+        .to_degrees();
+    let table = 30.0 + 5.0 * 0.215 / (0.215 + 0.167);
+    println!("closed at 9.5 m: vanishing at {open_deck:.2}° (table {table:.2}°)");
+    assert!((open_deck - table).abs() < 0.5, "{open_deck} vs {table}");
+    let closed = angle_of_vanishing_stability_rad(&ropax(15.0), VOLUME_M3, LCG_M, KG_M, X_MID_M)
+        .unwrap()
+        .map_or(90.0, f64::to_degrees);
+    println!("closed at 15 m: vanishing at {closed:.2}°");
+    assert!((60.0..75.0).contains(&closed), "{closed}");
+}
+
 /// A box barge L × B × D from offsets built here: upright ∇ = L B T, KB = T/2,
 /// BM = B²/(12 T), A_wp = L B, and, heeled, the wall-sided formula
 /// GZ = sin φ (GM + ½ BM tan² φ), exact for a box as long as the deck edge stays dry

@@ -137,7 +137,8 @@ fn inv_three_shards_merged_are_one_run() {
         .collect();
     for (k, d) in shard_dirs.iter().enumerate() {
         let m = run_shard(&study, d, (k as u64 + 1, 3), false, 2, false).expect("shard");
-        assert_eq!(m.cells_done, m.cells.len());
+        assert_eq!(m.runs_done, m.runs);
+        assert_eq!(m.runs, m.cells.len() as u64 * study.replicates);
     }
     let merged = dir.path().join("merged");
     let started = std::time::Instant::now();
@@ -180,7 +181,34 @@ fn inv_three_shards_merged_are_one_run() {
     assert!(!dir.path().join("refused").exists());
 }
 
-/// A study killed with SIGKILL after its first finished cell and resumed gives the
+/// Wait until `path` exists (at most 300 s).
+fn wait_for(path: &std::path::Path) {
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
+    while !path.exists() && std::time::Instant::now() < deadline {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
+/// Every file under `dir/parts` with a final name reads as a whole Parquet file; their
+/// count.
+fn parts_are_whole(dir: &std::path::Path) -> usize {
+    let mut whole = 0;
+    for entry in std::fs::read_dir(dir.join("parts")).expect("parts") {
+        let name = entry
+            .expect("entry")
+            .file_name()
+            .to_string_lossy()
+            .into_owned();
+        if name.ends_with(".parquet") {
+            read_parquet(&dir.join("parts").join(&name))
+                .expect("every part under its final name is whole");
+            whole += 1;
+        }
+    }
+    whole
+}
+
+/// A study killed with SIGKILL after its first finished run and resumed gives the
 /// tables of an uninterrupted run; no file under a final name is partial; the folder
 /// is refused without --resume.
 #[test]
@@ -197,26 +225,13 @@ fn inv_a_killed_study_resumes_to_the_same_tables() {
         .arg(&study.path)
         .spawn()
         .expect("start rollrisk");
-    let first_part = out.join("parts").join("cell_000000.parquet");
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
-    while !first_part.exists() && std::time::Instant::now() < deadline {
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
+    let first_part = out.join("parts").join("cell_000000_run_000000.parquet");
+    wait_for(&first_part);
     child.kill().expect("SIGKILL");
     child.wait().expect("reaped");
-    assert!(first_part.exists(), "the first cell never finished");
+    assert!(first_part.exists(), "the first run never finished");
     assert!(!out.join("runs.parquet").exists(), "killed before the end");
-    for entry in std::fs::read_dir(out.join("parts")).expect("parts") {
-        let name = entry
-            .expect("entry")
-            .file_name()
-            .to_string_lossy()
-            .into_owned();
-        if name.ends_with(".parquet") {
-            let path = out.join("parts").join(&name);
-            read_parquet(&path).expect("every part under its final name is whole");
-        }
-    }
+    assert!(parts_are_whole(&out) >= 1);
     let refused = std::process::Command::new(bin)
         .args(["run", "--quiet", "--out"])
         .arg(&out)
@@ -241,6 +256,56 @@ fn inv_a_killed_study_resumes_to_the_same_tables() {
         .expect_err("another study")
         .to_string();
     assert!(e.contains("choose another --out"), "{e}");
+}
+
+/// Ctrl-C (SIGINT) midway: the runs in progress finish and are kept, no other starts,
+/// the command exits with 130 and prints the command that resumes, which then gives the
+/// tables of an uninterrupted run.
+#[test]
+fn inv_an_interrupted_study_keeps_its_runs_and_says_how_to_resume() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let study = small_study(dir.path());
+    let whole = dir.path().join("whole");
+    execute_study(&study, &whole, 2, false, false).expect("uninterrupted");
+    let out = dir.path().join("interrupted");
+    let bin = env!("CARGO_BIN_EXE_rollrisk");
+    let child = std::process::Command::new(bin)
+        .args(["run", "--quiet", "--threads", "1", "--out"])
+        .arg(&out)
+        .arg(&study.path)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("start rollrisk");
+    wait_for(&out.join("parts").join("cell_000000_run_000000.parquet"));
+    let sent = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill -INT");
+    assert!(sent.success());
+    let done = child.wait_with_output().expect("reaped");
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert_eq!(done.status.code(), Some(130), "{stderr}");
+    assert!(
+        stderr.contains("interrupted: ") && stderr.contains("runs are finished and kept"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("resume with: rollrisk run") && stderr.trim_end().ends_with("--resume"),
+        "{stderr}"
+    );
+    assert!(!out.join("runs.parquet").exists());
+    let kept = parts_are_whole(&out);
+    let manifest: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("manifest.json")).expect("manifest"),
+    )
+    .expect("json");
+    assert_eq!(manifest["runs_done"].as_u64(), Some(kept as u64));
+    assert!(
+        kept >= 1 && (kept as u64) < study.run_count(),
+        "{kept} runs kept"
+    );
+    execute_study(&study, &out, 2, false, true).expect("resumed");
+    assert_eq!(tables_text(&out), tables_text(&whole));
 }
 
 /// Runs at one speed share the speed's hydrodynamics: two runs prepared from one

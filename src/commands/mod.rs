@@ -17,4 +17,8 @@ pub enum CommandError {
     /// Anything else (exit code 1).
     #[error("{0}")]
     Runtime(String),
+    /// Stopped on request (Ctrl-C or SIGTERM) with its finished work kept (exit code
+    /// 130, the shell's for SIGINT).
+    #[error("{0}")]
+    Interrupted(String),
 }

@@ -102,6 +102,12 @@ pub struct RawStudyImo {
     pub dangerous_threshold_deg: Option<f64>,
     /// Probability of `sim_dangerous`.
     pub dangerous_probability: Option<f64>,
+    /// `"roll_threshold"` or `"circ1627"`: what makes a run fail.
+    pub failure: Option<String>,
+    /// Angle of submergence of unprotected openings, degrees (Circ.1627).
+    pub openings_submergence_deg: Option<f64>,
+    /// The highest crewed point: x from the AP, y to starboard, z above the baseline, m.
+    pub crew_point_m: Option<[f64; 3]>,
 }
 
 /// The study file as written.
@@ -156,15 +162,36 @@ pub enum StudyManoeuvre {
     },
 }
 
+/// What makes a run of a study fail, for `sim_dangerous`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FailureDefinition {
+    /// Max |φ| at or beyond `imo.dangerous_threshold_deg`, or a capsize.
+    RollThreshold,
+    /// MSC.1/Circ.1627 §3.2.1: roll beyond the least of 40°, the calm-water angle of
+    /// vanishing stability and the angle of submergence of unprotected openings, or a
+    /// lateral acceleration above 9.81 m/s² at the highest crewed point, or a capsize.
+    Circ1627 {
+        /// Angle of submergence of unprotected openings, rad (`None`: none given).
+        openings_submergence_rad: Option<f64>,
+    },
+}
+
 /// The IMO comparison's settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ImoSettings {
     /// Relative tolerance of "TE ≈ TR".
     pub tolerance: f64,
-    /// `sim_dangerous` threshold, degrees.
+    /// `sim_dangerous` threshold, degrees (the roll-threshold failure).
     pub dangerous_threshold_deg: f64,
-    /// `sim_dangerous` probability.
+    /// `sim_dangerous` probability: a cell is dangerous when more than this fraction of
+    /// its runs fail.
     pub dangerous_probability: f64,
+    /// What makes a run fail.
+    pub failure: FailureDefinition,
+    /// The point where the lateral acceleration is taken: x from the AP, y to starboard,
+    /// z above the baseline, m (`None`: on the centreline above G at the hull's
+    /// closing deck).
+    pub crew_point_m: Option<[f64; 3]>,
 }
 
 /// One sea state of the grid.
@@ -512,6 +539,59 @@ impl RawStudy {
                 1.0,
                 "",
             )?,
+            failure: match i.failure.as_deref().unwrap_or("roll_threshold") {
+                "roll_threshold" => {
+                    if i.openings_submergence_deg.is_some() {
+                        return Err(c.error(
+                            "imo.openings_submergence_deg",
+                            "given",
+                            "absent for failure = \"roll_threshold\"",
+                        ));
+                    }
+                    FailureDefinition::RollThreshold
+                }
+                "circ1627" => FailureDefinition::Circ1627 {
+                    openings_submergence_rad: match i.openings_submergence_deg {
+                        Some(a) => Some(
+                            c.in_open_closed(
+                                "imo.openings_submergence_deg",
+                                a,
+                                0.0,
+                                90.0,
+                                "degrees",
+                            )?
+                            .to_radians(),
+                        ),
+                        None => None,
+                    },
+                },
+                other => {
+                    return Err(c.error(
+                        "imo.failure",
+                        format!("\"{other}\""),
+                        "\"roll_threshold\" or \"circ1627\"",
+                    ));
+                }
+            },
+            crew_point_m: match i.crew_point_m {
+                Some(p) => {
+                    for (k, (v, (lo, hi))) in p
+                        .iter()
+                        .zip([(-100.0, 1000.0), (-100.0, 100.0), (-10.0, 200.0)])
+                        .enumerate()
+                    {
+                        if !(v.is_finite() && (lo..=hi).contains(v)) {
+                            return Err(c.error(
+                                &format!("imo.crew_point_m[{k}]"),
+                                v,
+                                &format!("in [{lo}, {hi}] m (x from the AP, y to starboard, z above the baseline)"),
+                            ));
+                        }
+                    }
+                    Some(p)
+                }
+                None => None,
+            },
         })
     }
 }
@@ -640,6 +720,41 @@ hs_m = [4.8]
             assert!(e.contains(allowed), "{to}: {e}");
             assert!(!e.contains('\n'), "{e}");
         }
+        for (section, key, allowed) in [
+            ("failure = \"sometimes\"", "imo.failure", "\"circ1627\""),
+            (
+                "failure = \"circ1627\"\nopenings_submergence_deg = 95.0",
+                "imo.openings_submergence_deg",
+                "(0, 90] degrees",
+            ),
+            (
+                "openings_submergence_deg = 30.0",
+                "imo.openings_submergence_deg",
+                "absent",
+            ),
+            (
+                "crew_point_m = [120.0, 0.0, 500.0]",
+                "imo.crew_point_m[2]",
+                "[-10, 200] m",
+            ),
+        ] {
+            let e = parse(&format!("{GOOD}\n[imo]\n{section}\n"))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(&format!("`{key}`")) && e.contains(allowed),
+                "{e}"
+            );
+        }
+        let s = parse(&format!(
+            "{GOOD}\n[imo]\nfailure = \"circ1627\"\nopenings_submergence_deg = 35.0\ncrew_point_m = [130.0, 0.0, 27.0]\n"
+        ))
+        .unwrap();
+        assert_eq!(s.imo.crew_point_m, Some([130.0, 0.0, 27.0]));
+        assert!(matches!(
+            s.imo.failure,
+            FailureDefinition::Circ1627 { openings_submergence_rad: Some(a) } if (a.to_degrees() - 35.0).abs() < 1e-12
+        ));
         let unknown = parse(&format!("{GOOD}\n[imo]\nbogus = 1\n"))
             .unwrap_err()
             .to_string();

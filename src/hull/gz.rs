@@ -117,6 +117,39 @@ pub fn gz_curve(
     Ok(out)
 }
 
+/// Heel step of the search for the angle of vanishing stability, degrees.
+const VANISHING_STEP_DEG: f64 = 1.0;
+
+/// The angle of vanishing stability (free trim, constant volume, G as in [`gz_curve`]):
+/// the first heel beyond the upright where GZ falls from positive to zero or below,
+/// found on a 1° grid from 1° to 89° and located by linear interpolation between the
+/// bracketing heels, rad. `None` when GZ stays positive to 89° (or is never positive:
+/// a ship without initial stability has no range to vanish from).
+///
+/// # Errors
+/// As [`gz_curve`].
+pub fn angle_of_vanishing_stability_rad(
+    hull: &Hull,
+    volume_m3: f64,
+    lcg_m: f64,
+    kg_m: f64,
+    x_ref_m: f64,
+) -> Result<Option<f64>, HydrostaticsError> {
+    let heels: Vec<f64> = (1..=89)
+        .map(|k| (f64::from(k) * VANISHING_STEP_DEG).to_radians())
+        .collect();
+    let curve = gz_curve(hull, volume_m3, lcg_m, kg_m, &heels, x_ref_m)?;
+    let Some(first_positive) = curve.iter().position(|p| p.gz_m > 0.0) else {
+        return Ok(None);
+    };
+    Ok(curve[first_positive..].windows(2).find_map(|w| {
+        (w[1].gz_m <= 0.0).then(|| {
+            let f = w[0].gz_m / (w[0].gz_m - w[1].gz_m);
+            w[0].heel_rad + f * (w[1].heel_rad - w[0].heel_rad)
+        })
+    }))
+}
+
 /// GZ curve at a fixed trim `trim_rad` (free sinkage only) at constant volume, for G
 /// at height `kg_m` on the centreline. The trimming moment is not balanced, so the LCG
 /// does not enter; use the upright equilibrium trim for the usual fixed-trim curve.

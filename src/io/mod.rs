@@ -39,6 +39,9 @@ pub enum ColumnData {
     Bool(Vec<bool>),
     /// UTF-8 strings (Parquet BYTE_ARRAY annotated as a string).
     Utf8(Vec<String>),
+    /// A list of 64-bit floats per row, e.g. a run's roll extrema (Parquet LIST of
+    /// DOUBLE; Arrow `List<Float64>`, items not nullable).
+    F64List(Vec<Vec<f64>>),
 }
 
 impl ColumnData {
@@ -51,6 +54,7 @@ impl ColumnData {
             ColumnData::U64(v) => v.len(),
             ColumnData::Bool(v) => v.len(),
             ColumnData::Utf8(v) => v.len(),
+            ColumnData::F64List(v) => v.len(),
         }
     }
 
@@ -69,6 +73,7 @@ impl ColumnData {
             ColumnData::U64(_) => "u64",
             ColumnData::Bool(_) => "bool",
             ColumnData::Utf8(_) => "utf8",
+            ColumnData::F64List(_) => "list<f64>",
         }
     }
 }
@@ -100,6 +105,12 @@ impl From<Vec<bool>> for ColumnData {
 impl From<Vec<String>> for ColumnData {
     fn from(v: Vec<String>) -> Self {
         ColumnData::Utf8(v)
+    }
+}
+
+impl From<Vec<Vec<f64>>> for ColumnData {
+    fn from(v: Vec<Vec<f64>>) -> Self {
+        ColumnData::F64List(v)
     }
 }
 

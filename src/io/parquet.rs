@@ -3,7 +3,7 @@
 //! One file holds one row group, ZSTD-compressed (level 3), with non-nullable columns
 //! typed as follows: `f64` → DOUBLE, `i64` → INT64, `u64` → INT64 with the unsigned
 //! 64-bit logical type, `bool` → BOOLEAN, `utf8` → BYTE_ARRAY with the string logical
-//! type. The caller's key-value pairs go into the Parquet file metadata
+//! type, `list<f64>` → LIST of DOUBLE (for the study's part files). The caller's key-value pairs go into the Parquet file metadata
 //! (`FileMetaData.key_value_metadata`), next to the `ARROW:schema` entry that the Arrow
 //! writer adds, so that they are read as is by `pyarrow.parquet.read_metadata(path)
 //! .metadata`, `polars.read_parquet_metadata(path)` and DuckDB's
@@ -17,8 +17,10 @@ use std::fs::File;
 use std::path::Path;
 use std::sync::Arc;
 
+use arrow_array::types::Float64Type;
 use arrow_array::{
-    Array, ArrayRef, BooleanArray, Float64Array, Int64Array, RecordBatch, StringArray, UInt64Array,
+    Array, ArrayRef, BooleanArray, Float64Array, Int64Array, ListArray, RecordBatch, StringArray,
+    UInt64Array,
 };
 use arrow_schema::{DataType, Field, Schema};
 use parquet::arrow::ARROW_SCHEMA_META_KEY;
@@ -35,6 +37,11 @@ use crate::error::OutputError;
 /// ZSTD level: 3 is the zstd default, a good ratio for floating-point time series at a
 /// speed far above the simulator's output rate.
 const ZSTD_LEVEL: i32 = 3;
+
+/// The Arrow type of [`ColumnData::F64List`]: a list of non-null doubles.
+fn list_type() -> DataType {
+    DataType::List(Arc::new(Field::new_list_field(DataType::Float64, true)))
+}
 
 fn encode_err(path: &Path, message: impl std::fmt::Display) -> OutputError {
     OutputError::Encode {
@@ -56,6 +63,12 @@ fn record_batch(table: &Table) -> Result<RecordBatch, String> {
                 ColumnData::U64(v) => (DataType::UInt64, Arc::new(UInt64Array::from(v.clone()))),
                 ColumnData::Bool(v) => (DataType::Boolean, Arc::new(BooleanArray::from(v.clone()))),
                 ColumnData::Utf8(v) => (DataType::Utf8, Arc::new(StringArray::from(v.clone()))),
+                ColumnData::F64List(v) => {
+                    let array = ListArray::from_iter_primitive::<Float64Type, _, _>(
+                        v.iter().map(|row| Some(row.iter().map(|&x| Some(x)))),
+                    );
+                    (list_type(), Arc::new(array))
+                }
             };
             (Field::new(c.name.clone(), data_type, false), array)
         })
@@ -144,6 +157,20 @@ fn append(data: &mut ColumnData, array: &dyn Array) -> Result<(), String> {
                 .iter()
                 .map(|s| s.unwrap_or_default().to_string()),
         ),
+        ColumnData::F64List(v) => {
+            let list = any.downcast_ref::<ListArray>().ok_or_else(mismatch)?;
+            for row in list.iter() {
+                let row = row.ok_or_else(|| "contains nulls".to_string())?;
+                let values = row
+                    .as_any()
+                    .downcast_ref::<Float64Array>()
+                    .ok_or_else(mismatch)?;
+                if values.null_count() > 0 {
+                    return Err("contains nulls in a list".to_string());
+                }
+                v.push(values.values().to_vec());
+            }
+        }
     }
     Ok(())
 }
@@ -155,6 +182,9 @@ fn empty_column_data(data_type: &DataType) -> Option<ColumnData> {
         DataType::UInt64 => ColumnData::U64(Vec::new()),
         DataType::Boolean => ColumnData::Bool(Vec::new()),
         DataType::Utf8 => ColumnData::Utf8(Vec::new()),
+        DataType::List(item) if item.data_type() == &DataType::Float64 => {
+            ColumnData::F64List(Vec::new())
+        }
         _ => return None,
     })
 }
@@ -163,7 +193,7 @@ fn empty_column_data(data_type: &DataType) -> Option<ColumnData> {
 /// (for tests, `merge` and tools).
 ///
 /// Errors: [`OutputError::Io`] if the file cannot be opened; [`OutputError::Encode`]
-/// if it is not Parquet, or a column has a type other than the five of
+/// if it is not Parquet, or a column has a type other than the six of
 /// [`ColumnData`] or contains nulls (the message names the column).
 pub fn read_parquet(path: &Path) -> Result<Table, OutputError> {
     let builder = open_reader(path)?;
@@ -282,6 +312,16 @@ mod tests {
                     "x".repeat(1000),
                 ],
             )
+            .with_column(
+                "extrema_deg",
+                vec![
+                    vec![],
+                    vec![1.5],
+                    vec![-2.0, 3.25, f64::MAX],
+                    vec![0.0; 300],
+                    vec![-0.0, 1e-300],
+                ],
+            )
     }
 
     fn metadata() -> Vec<(String, String)> {
@@ -312,6 +352,14 @@ mod tests {
                 // Bitwise, so that −0.0 and every extreme survive.
                 (ColumnData::F64(x), ColumnData::F64(y)) => {
                     let bits = |v: &[f64]| v.iter().map(|f| f.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(x), bits(y), "column {}", a.name);
+                }
+                (ColumnData::F64List(x), ColumnData::F64List(y)) => {
+                    let bits = |v: &[Vec<f64>]| {
+                        v.iter()
+                            .map(|r| r.iter().map(|f| f.to_bits()).collect::<Vec<_>>())
+                            .collect::<Vec<_>>()
+                    };
                     assert_eq!(bits(x), bits(y), "column {}", a.name);
                 }
                 (x, y) => assert_eq!(x, y, "column {}", a.name),

@@ -18,7 +18,7 @@
 //! ## Interval
 //! A parametric bootstrap: [`BOOTSTRAP_SAMPLES`] samples of the peak count (Poisson,
 //! mean the observed count) and of the excesses (the fitted distribution), each refitted;
-//! the 2.5 % and 97.5 % quantiles of the extrapolated rate. The generator is seeded by
+//! the (1 ∓ c)/2 quantiles of the extrapolated rate at confidence c. The generator is seeded by
 //! the caller, so the interval is reproducible. Fewer than [`MIN_PEAKS`] peaks give no
 //! fit.
 //!
@@ -122,6 +122,39 @@ pub fn cluster_peaks(values: &[f64], threshold: f64) -> Vec<f64> {
     peaks
 }
 
+/// The turning points of `values`: the first and last samples and every sample where
+/// the series is not strictly monotone through (its local maxima and minima, plateaus
+/// kept whole). Between two consecutive turning points the series is strictly monotone,
+/// so the clusters above any level are those of the turning points:
+/// `cluster_peaks(&turning_points(x), u) == cluster_peaks(x, u)` for every `u` (a run's
+/// roll is kept this way, a few hundred values instead of tens of thousands, and any
+/// cell threshold can be chosen afterwards).
+#[must_use]
+pub fn turning_points(values: &[f64]) -> Vec<f64> {
+    let n = values.len();
+    let mut out = Vec::new();
+    for (i, &v) in values.iter().enumerate() {
+        let interior_monotone =
+            i > 0 && i + 1 < n && (v - values[i - 1]) * (values[i + 1] - v) > 0.0;
+        if !interior_monotone {
+            out.push(v);
+        }
+    }
+    out
+}
+
+/// The peaks of the excursions of `values` beyond ±`level` on both sides: the cluster
+/// peaks of x above `level` and of −x above `level` (as positive magnitudes), in that
+/// order. For roll these are the |φ| peaks whose upcrossings of a level θ ≥ `level` the
+/// exceedance rates count.
+#[must_use]
+pub fn excursion_peaks(values: &[f64], level: f64) -> Vec<f64> {
+    let mirrored: Vec<f64> = values.iter().map(|v| -v).collect();
+    let mut peaks = cluster_peaks(values, level);
+    peaks.extend(cluster_peaks(&mirrored, level));
+    peaks
+}
+
 /// The peaks-over-threshold estimate of the rate of peaks beyond a level.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TailRate {
@@ -129,25 +162,32 @@ pub struct TailRate {
     pub fit: GeneralisedPareto,
     /// Rate of peaks beyond the level, per unit of the exposure's time.
     pub rate: f64,
-    /// Bootstrap 95 % limits of the rate.
+    /// Bootstrap limits of the rate at the requested confidence.
     pub lower: f64,
     /// See `lower`.
     pub upper: f64,
 }
 
 /// The rate of peaks beyond `level` from the `peaks` over `threshold` seen in the total
-/// `exposure` (λ_u = count/exposure times the fitted tail), with its bootstrap interval
-/// from the generator seeded by `seed`; `None` for fewer than [`MIN_PEAKS`] peaks, a
-/// level not above the threshold, a non-positive exposure or a failed fit.
+/// `exposure` (λ_u = count/exposure times the fitted tail), with its two-sided bootstrap
+/// interval at `confidence` from the generator seeded by `seed`; `None` for fewer than
+/// [`MIN_PEAKS`] peaks, a level not above the threshold, a non-positive exposure, a
+/// level outside (0, 1) or a failed fit.
 #[must_use]
 pub fn tail_rate(
     peaks: &[f64],
     threshold: f64,
     level: f64,
     exposure: f64,
+    confidence: f64,
     seed: u64,
 ) -> Option<TailRate> {
-    if peaks.len() < MIN_PEAKS || level <= threshold || exposure.is_nan() || exposure <= 0.0 {
+    if peaks.len() < MIN_PEAKS
+        || level <= threshold
+        || exposure.is_nan()
+        || exposure <= 0.0
+        || !(confidence > 0.0 && confidence < 1.0)
+    {
         return None;
     }
     let excesses: Vec<f64> = peaks.iter().map(|p| p - threshold).collect();
@@ -175,8 +215,8 @@ pub fn tail_rate(
     Some(TailRate {
         fit,
         rate,
-        lower: at(0.025),
-        upper: at(0.975),
+        lower: at((1.0 - confidence) / 2.0),
+        upper: at((1.0 + confidence) / 2.0),
     })
 }
 
@@ -224,15 +264,50 @@ mod tests {
             .collect();
         let exact = 2.0 * truth.survival(5.0);
         assert_relative_eq!(exact, 2.0 * 0.5f64.powi(5), max_relative = 1e-12);
-        let t = tail_rate(&peaks, threshold, threshold + 5.0, 100.0, 1).unwrap();
+        let t = tail_rate(&peaks, threshold, threshold + 5.0, 100.0, 0.95, 1).unwrap();
         assert!(t.lower <= t.rate && t.rate <= t.upper);
         assert!(t.lower <= exact && exact <= t.upper, "{t:?} vs {exact}");
         // Reproducible.
         assert_eq!(
             t,
-            tail_rate(&peaks, threshold, threshold + 5.0, 100.0, 1).unwrap()
+            tail_rate(&peaks, threshold, threshold + 5.0, 100.0, 0.95, 1).unwrap()
         );
-        assert!(tail_rate(&peaks[..10], threshold, threshold + 5.0, 100.0, 1).is_none());
+        assert!(tail_rate(&peaks[..10], threshold, threshold + 5.0, 100.0, 0.95, 1).is_none());
+    }
+
+    proptest::proptest! {
+        /// The clusters of the turning points are those of the whole series, at any
+        /// level (what lets a run keep only its turning points).
+        #[test]
+        fn inv_turning_points_keep_every_cluster(
+            values in proptest::collection::vec(-5.0f64..5.0, 0..200),
+            level in -5.0f64..5.0,
+            plateau in 0usize..50,
+        ) {
+            let mut values = values;
+            // A plateau somewhere, to exercise equal neighbours.
+            if values.len() > plateau + 3 {
+                let v = values[plateau];
+                values[plateau + 1] = v;
+                values[plateau + 2] = v;
+            }
+            let tp = turning_points(&values);
+            proptest::prop_assert_eq!(cluster_peaks(&tp, level), cluster_peaks(&values, level));
+            proptest::prop_assert_eq!(excursion_peaks(&tp, level), excursion_peaks(&values, level));
+            proptest::prop_assert!(tp.len() <= values.len());
+        }
+    }
+
+    /// A sine keeps only its crests and troughs (and the end samples).
+    #[test]
+    fn inv_turning_points_of_a_sine_are_its_crests_and_troughs() {
+        let v: Vec<f64> = (0..=400)
+            .map(|i| (std::f64::consts::TAU * i as f64 / 100.0 + 0.1).sin())
+            .collect();
+        let tp = turning_points(&v);
+        // 4 periods: 4 crests, 4 troughs, 2 ends.
+        assert_eq!(tp.len(), 10);
+        assert!(tp[1..9].iter().all(|x| x.abs() > 0.99));
     }
 
     #[test]

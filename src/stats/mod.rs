@@ -15,6 +15,7 @@
 //! See [`manoeuvre`](crate::stats::manoeuvre): ITTC 7.5-04-02-01, IMO MSC.137(76) and
 //! MSC/Circ.1053, Kåsa 1976, ITTC 7.5-02-07-04.5, Himeno 1981.
 
+pub mod acceleration;
 pub mod cell;
 pub mod exceedance;
 pub mod extremes;

@@ -33,9 +33,11 @@
 //! [`assemble`] checks the shard manifests and writes the tables from the parts, so a
 //! single run (the shard 1/1) and merged shards share one path.
 //!
-//! ## What is not here yet
-//! Ctrl-C handling (a killed study keeps its finished cells and resumes), the
-//! peaks-over-threshold columns and the lateral acceleration column.
+//! ## Interruption
+//! Every finished run is written at once as its own part file (atomically), so a study
+//! killed at any moment keeps every finished run and `--resume` runs only the others.
+//! On Ctrl-C (or SIGTERM, e.g. from a scheduler) [`request_stop`] lets the runs in
+//! progress finish, starts no other, and the command says how to resume.
 
 pub mod polar;
 pub mod store;
@@ -43,6 +45,7 @@ pub mod tables;
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
@@ -58,10 +61,12 @@ use crate::config::study::{StudyConfig, StudyManoeuvre};
 use crate::dynamics::simulate::RunEnd;
 use crate::forces::radiation::MemoryStages;
 use crate::forces::seaway::FroudeKrylovPath;
+use crate::hull::gz::angle_of_vanishing_stability_rad;
 use crate::io::Table;
 use crate::io::parquet::write_parquet;
 use crate::io::summary::write_json_atomic;
 use crate::ship::Ship;
+use crate::stats::acceleration::max_lateral_acceleration;
 use crate::stats::cell::{RunRoll, run_roll};
 use crate::units::knots_to_m_s;
 
@@ -147,6 +152,10 @@ pub struct RunRow {
     pub capsize_time_s: f64,
     /// Whether the state became non-finite.
     pub diverged: bool,
+    /// Largest lateral acceleration at the crew point over the exposure, m/s² (NaN
+    /// when the run diverged or ended before the exposure;
+    /// [`crate::stats::acceleration`]).
+    pub max_lat_acc_m_s2: f64,
     /// CPU time of the run, s.
     pub cpu_s: f64,
 }
@@ -235,7 +244,7 @@ fn speed_models(study: &StudyConfig) -> Result<(Ship, Vec<(RunConfig, SpeedModel
     let ship = Ship::from_config(&ship_config)?;
     let models = study
         .speeds_kn
-        .iter()
+        .par_iter()
         .map(|&speed_kn| {
             let config = template(study, &ship_config, speed_kn);
             let sc = config
@@ -284,13 +293,13 @@ pub fn run_shard(
                 m.version
             )));
         }
-        let finished = m.cells_done >= m.cells.len();
+        let finished = m.runs_done >= m.runs;
         if !resume && !finished {
             return Err(CommandError::Runtime(format!(
-                "{}: holds this study interrupted ({} of {} cells done): add --resume to continue it, or choose another --out",
+                "{}: holds this study interrupted ({} of {} runs done): add --resume to continue it, or choose another --out",
                 dir.display(),
-                m.cells_done,
-                m.cells.len()
+                m.runs_done,
+                m.runs
             )));
         }
         if !resume {
@@ -310,52 +319,74 @@ pub fn run_shard(
     }
     in_pool(threads, || {
         let (ship, models) = speed_models(study)?;
+        let point = RunPoint::new(study, &ship);
+        let vanishing_stability_deg = angle_of_vanishing_stability_rad(
+            &ship.hull,
+            ship.volume_m3,
+            ship.lcg_m,
+            ship.kg_m,
+            0.5 * ship.lpp_m,
+        )
+        .map_err(|e| CommandError::Runtime(format!("angle of vanishing stability: {e}")))?
+        .map(f64::to_degrees);
         let grid = cells(study);
         let assigned = store::shard_cells(study, shard, shards);
-        let mut todo = Vec::new();
-        for &i in &assigned {
-            if store::read_part(dir, study, i, grid[i])?.is_none() {
-                todo.push(i);
-            }
-        }
+        let todo: Vec<(usize, u64)> = assigned
+            .iter()
+            .flat_map(|&i| (0..study.replicates).map(move |r| (i, r)))
+            .filter(|&(i, r)| !store::run_path(dir, i, r).exists())
+            .collect();
+        let runs = assigned.len() as u64 * study.replicates;
         let mut manifest = store::Manifest {
             study_hash: hash.clone(),
             version: version.clone(),
             shard,
             shards,
             cells: assigned.clone(),
-            cells_done: assigned.len() - todo.len(),
+            runs,
+            runs_done: runs - todo.len() as u64,
             natural_roll_period_s: models
                 .iter()
                 .map(|(_, m)| m.natural_roll_period_s())
                 .collect(),
             lpp_m: ship.lpp_m,
             g_m_s2: ship.forces.hydrostatic.g_m_s2(),
+            vanishing_stability_deg,
             study_path: study.path.clone(),
             study_text: study.text.clone(),
             study_base: study.base.clone(),
         };
-        std::fs::create_dir_all(dir).map_err(|e| {
+        std::fs::create_dir_all(dir.join(store::PARTS)).map_err(|e| {
             CommandError::Runtime(format!("{}: cannot create folder: {e}", dir.display()))
         })?;
         store::write_manifest(dir, &manifest)?;
-        let bar = progress_bar(todo.len() as u64 * study.replicates, progress);
-        todo.par_iter()
-            .map(|&i| {
-                let rows = (0..study.replicates)
-                    .into_par_iter()
-                    .map(|r| {
-                        let row = one_run(study, &models[grid[i].speed], grid[i], r);
-                        bar.inc(1);
-                        row
-                    })
-                    .collect::<Result<Vec<RunRow>, CommandError>>()?;
-                store::write_part(dir, study, i, &rows)
+        let bar = progress_bar(todo.len() as u64, progress);
+        let finished = AtomicU64::new(0);
+        let outcome = todo
+            .par_iter()
+            .map(|&(i, r)| {
+                if STOP_REQUESTED.load(Ordering::SeqCst) {
+                    return Ok(());
+                }
+                let row = one_run(study, &models[grid[i].speed], point, grid[i], r)?;
+                store::write_run(dir, study, i, &row)?;
+                finished.fetch_add(1, Ordering::SeqCst);
+                bar.inc(1);
+                Ok(())
             })
-            .collect::<Result<(), CommandError>>()?;
+            .collect::<Result<(), CommandError>>();
         bar.finish_and_clear();
-        manifest.cells_done = assigned.len();
+        manifest.runs_done += finished.load(Ordering::SeqCst);
         store::write_manifest(dir, &manifest)?;
+        outcome?;
+        if manifest.runs_done < manifest.runs {
+            return Err(CommandError::Interrupted(format!(
+                "interrupted: {} of {} runs are finished and kept in {}",
+                manifest.runs_done,
+                manifest.runs,
+                dir.display()
+            )));
+        }
         Ok(manifest)
     })
 }
@@ -386,12 +417,52 @@ pub struct StudyRuns {
     pub lpp_m: f64,
     /// Gravity, m/s².
     pub g_m_s2: f64,
+    /// The calm-water angle of vanishing stability, degrees (`None`: GZ positive to
+    /// 89°).
+    pub vanishing_stability_deg: Option<f64>,
+}
+
+/// What every run of a study needs of the ship beside its speed's model.
+#[derive(Clone, Copy, Debug)]
+struct RunPoint {
+    /// The crew point (the lateral acceleration's), body frame (origin G, x forward,
+    /// y to starboard, z down), m.
+    crew_point_body_m: [f64; 3],
+    /// Gravity, m/s².
+    g_m_s2: f64,
+}
+
+impl RunPoint {
+    /// The crew point of `study` on `ship`: `imo.crew_point_m` (x from the AP, y to
+    /// starboard, z above the baseline) or, by default, on the centreline above G at
+    /// the hull's closing deck; moved to the body frame.
+    fn new(study: &StudyConfig, ship: &Ship) -> Self {
+        let [x, y, z] = study
+            .imo
+            .crew_point_m
+            .unwrap_or([ship.lcg_m, 0.0, ship.hull.closed_at_m]);
+        Self {
+            crew_point_body_m: [x - ship.lcg_m, y, -(z - ship.kg_m)],
+            g_m_s2: ship.forces.hydrostatic.g_m_s2(),
+        }
+    }
+}
+
+/// Set by [`request_stop`] (the Ctrl-C handler): no further run starts.
+static STOP_REQUESTED: AtomicBool = AtomicBool::new(false);
+
+/// Ask the running study to stop: the runs in progress finish and are written, no
+/// further run starts, and [`run_shard`] returns [`CommandError::Interrupted`]. Safe to
+/// call from a signal handler's thread.
+pub fn request_stop() {
+    STOP_REQUESTED.store(true, Ordering::SeqCst);
 }
 
 /// Simulate and reduce one run.
 fn one_run(
     study: &StudyConfig,
     (template, model): &(RunConfig, SpeedModel),
+    point: RunPoint,
     cell: Cell,
     replicate: u64,
 ) -> Result<RunRow, CommandError> {
@@ -421,10 +492,20 @@ fn one_run(
         RunEnd::Diverged { .. } => (false, f64::NAN, true),
     };
     let dt_out = study.dt_s * OUTPUT_EVERY_STEPS as f64;
-    let roll = if diverged {
-        None
+    let (roll, max_lat_acc_m_s2) = if diverged {
+        (None, f64::NAN)
     } else {
-        run_roll(&roll, dt_out, &study.thresholds_deg, capsized)
+        (
+            run_roll(&roll, dt_out, &study.thresholds_deg, capsized),
+            max_lateral_acceleration(
+                &rec.eta[start..],
+                &rec.nu[start..],
+                dt_out,
+                point.crew_point_body_m,
+                point.g_m_s2,
+            )
+            .unwrap_or(f64::NAN),
+        )
     };
     Ok(RunRow {
         cell,
@@ -433,6 +514,7 @@ fn one_run(
         roll,
         capsize_time_s,
         diverged,
+        max_lat_acc_m_s2,
         cpu_s: started.elapsed().as_secs_f64(),
     })
 }
@@ -536,14 +618,14 @@ pub fn assemble(
                 d.display()
             ));
         }
-        if m.cells_done < m.cells.len() {
+        if m.runs_done < m.runs {
             return fail(format!(
-                "{}: shard {}/{} is unfinished ({} of {} cells): run it again with --resume",
+                "{}: shard {}/{} is unfinished ({} of {} runs): run it again with --resume",
                 d.display(),
                 m.shard,
                 m.shards,
-                m.cells_done,
-                m.cells.len()
+                m.runs_done,
+                m.runs
             ));
         }
         *slot = Some(d.clone());
@@ -564,15 +646,17 @@ pub fn assemble(
         let Some(dir) = by_shard[shard as usize].as_ref() else {
             return fail(format!("shard {}/{} is missing", shard + 1, first.shards));
         };
-        match store::read_part(dir, &study, i, cell)? {
-            Some(part) => rows.extend(part),
-            None => {
-                return fail(format!(
-                    "{}: shard {}/{} lacks cell {i}",
-                    dir.display(),
-                    shard + 1,
-                    first.shards
-                ));
+        for r in 0..study.replicates {
+            match store::read_run(dir, &study, i, r, cell)? {
+                Some(row) => rows.push(row),
+                None => {
+                    return fail(format!(
+                        "{}: shard {}/{} lacks run {r} of cell {i}",
+                        dir.display(),
+                        shard + 1,
+                        first.shards
+                    ));
+                }
             }
         }
     }
@@ -581,6 +665,7 @@ pub fn assemble(
         natural_roll_period_s: first.natural_roll_period_s.clone(),
         lpp_m: first.lpp_m,
         g_m_s2: first.g_m_s2,
+        vanishing_stability_deg: first.vanishing_stability_deg,
     };
     write_tables(&study, &runs, out, threads, started)
 }

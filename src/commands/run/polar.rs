@@ -2,8 +2,8 @@
 //! `polar_t1_<T1>s.svg` (`polar_t1_<T1>s_hs_<Hs>m.svg` when the study has several
 //! heights).
 //!
-//! Colour: the fraction of the cell's runs whose max |φ| reached
-//! `imo.dangerous_threshold_deg` (or that capsized), the `p_dangerous` of `imo.parquet`,
+//! Colour: the fraction of the cell's runs that failed by the study's failure
+//! definition ([`super::tables::run_failed`]), the `p_dangerous` of `imo.parquet`,
 //! over speed (radius, knots) × the direction the waves come from relative to the bow
 //! (the guidance's α = μ + 180°: head seas at the top, seas from starboard on the right,
 //! from port on the left). Over it: the focusing line T_e* = T_φ (U cos μ = g T_φ/(8π),
@@ -113,11 +113,20 @@ pub fn polar_diagrams(
         .filter(|s| s.t1_s.total_cmp(&study.seas[0].t1_s).is_eq())
         .count()
         > 1;
-    let theta = study.imo.dangerous_threshold_deg;
     let fine_speeds: Vec<f64> = (0..=OUTLINE_SPEEDS)
         .map(|i| max_speed_kn * i as f64 / OUTLINE_SPEEDS as f64)
         .collect();
     let fine_headings: Vec<f64> = (0..=360).map(f64::from).collect();
+    let failure = {
+        use crate::config::study::FailureDefinition;
+        let roll = super::tables::failure_roll_deg(&study.imo, runs.vanishing_stability_deg);
+        match study.imo.failure {
+            FailureDefinition::RollThreshold => format!("max |roll| ≥ {roll}°"),
+            FailureDefinition::Circ1627 { .. } => {
+                format!("Circ.1627 failure: roll ≥ {roll:.1}° or a_y > 9.81 m/s²")
+            }
+        }
+    };
     let mut out = Vec::new();
     for (sea_index, sea) in study.seas.iter().enumerate() {
         let mut sectors = Vec::new();
@@ -125,7 +134,7 @@ pub fn polar_diagrams(
             for (bj, &hj) in heading_order.iter().enumerate() {
                 let cell = (si * n_seas + sea_index) * n_headings + hj;
                 let chunk = &runs.rows[cell * per_cell..(cell + 1) * per_cell];
-                let value = super::tables::fraction_reaching(chunk, theta);
+                let value = super::tables::failure_fraction(chunk, study, runs);
                 let [lo, hi] = heading_bands[bj];
                 sectors.push(PolarSector {
                     speed_kn: speed_bands[bi],
@@ -219,10 +228,10 @@ pub fn polar_diagrams(
             name,
             PolarDiagram {
                 title: format!(
-                    "P(max |roll| ≥ {theta}°), Hs {} m, T1 {} s; angle: waves from, 0° head",
+                    "P({failure}), Hs {} m, T1 {} s; angle: waves from, 0° head",
                     sea.hs_m, sea.t1_s
                 ),
-                value_label: format!("P(max |roll| ≥ {theta}°)"),
+                value_label: format!("P({failure})"),
                 max_speed_kn,
                 sectors,
                 overlays,

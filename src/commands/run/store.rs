@@ -1,13 +1,17 @@
 //! A study folder on disk: one part file per finished cell and a manifest per shard.
 //!
-//! - `parts/cell_<index>.parquet`: the runs of one cell (every column of
-//!   `runs.parquet` and the cell index), written atomically (temporary file, rename)
-//!   when the cell's last replicate has finished, so an interrupted study keeps every
-//!   finished cell and never shows a partial file under a final name.
+//! - `parts/cell_<index>_run_<replicate>.parquet`: one finished run (every column of
+//!   `runs.parquet`, the cell index, and the run's roll turning points as a list
+//!   column `roll_extrema_deg` for the peaks-over-threshold statistics), written
+//!   atomically (temporary file, rename) as soon as the run has finished, so an
+//!   interrupted study keeps every finished run and never shows a partial file under a
+//!   final name.
 //! - `manifest.json`: the study's hash (FNV-1a of the study and ship files' texts), the
-//!   engine version, the shard K/N and its cells, how many are done, and what the
-//!   reductions need of the ship (natural roll periods, Lpp, g), with the study's text
-//!   so that `merge` can rebuild it.
+//!   engine version, the shard K/N and its cells, its runs and how many are done, and
+//!   what the reductions need of the ship (natural roll periods, Lpp, g, the angle of
+//!   vanishing stability), with the study's text so that `merge` can rebuild it. The
+//!   count of runs done is written when the shard starts and when it stops; the part
+//!   files are the truth in between.
 //!
 //! The final tables are always assembled from the parts (a single run is the shard
 //! 1/1), so merged shards give exactly the tables of one run.
@@ -30,10 +34,11 @@ pub const PARTS: &str = "parts";
 /// The manifest's file name.
 pub const MANIFEST: &str = "manifest.json";
 
-/// The part file of cell `index` in the study folder `dir`.
+/// The part file of replicate `replicate` of cell `index` in the study folder `dir`.
 #[must_use]
-pub fn part_path(dir: &Path, index: usize) -> PathBuf {
-    dir.join(PARTS).join(format!("cell_{index:06}.parquet"))
+pub fn run_path(dir: &Path, index: usize, replicate: u64) -> PathBuf {
+    dir.join(PARTS)
+        .join(format!("cell_{index:06}_run_{replicate:06}.parquet"))
 }
 
 /// FNV-1a (64 bit) of the study file's text and its ship file's bytes, hex: equal for
@@ -68,14 +73,19 @@ pub struct Manifest {
     pub shards: u64,
     /// The cells of this shard (grid indices).
     pub cells: Vec<usize>,
+    /// Its runs (cells × replicates).
+    pub runs: u64,
     /// How many of them are finished.
-    pub cells_done: usize,
+    pub runs_done: u64,
     /// Natural roll period per speed, s.
     pub natural_roll_period_s: Vec<f64>,
     /// Lpp, m.
     pub lpp_m: f64,
     /// Gravity, m/s².
     pub g_m_s2: f64,
+    /// The calm-water angle of vanishing stability, degrees (`None`: GZ positive to
+    /// 89°).
+    pub vanishing_stability_deg: Option<f64>,
     /// The study file's name and text and the folder its paths resolve against.
     pub study_path: PathBuf,
     /// See `study_path`.
@@ -109,23 +119,24 @@ pub fn read_manifest(dir: &Path) -> Result<Option<Manifest>, CommandError> {
     })
 }
 
-/// Write the runs of cell `index` (all its replicates, in order) as its part file.
+/// Write the finished run `row` of cell `index` as its part file.
 ///
 /// # Errors
 /// [`CommandError::Runtime`] when the file cannot be written.
-pub fn write_part(
+pub fn write_run(
     dir: &Path,
     study: &StudyConfig,
     index: usize,
-    rows: &[RunRow],
+    row: &RunRow,
 ) -> Result<(), CommandError> {
-    let path = part_path(dir, index);
-    if let Some(parent) = path.parent() {
-        std::fs::create_dir_all(parent)
-            .map_err(|e| CommandError::Runtime(format!("{}: {e}", parent.display())))?;
-    }
-    let table =
-        super::tables::runs_table(study, rows).with_column("cell", vec![index as u64; rows.len()]);
+    let path = run_path(dir, index, row.replicate);
+    let extrema = row
+        .roll
+        .as_ref()
+        .map_or_else(Vec::new, |r| r.extrema_deg.clone());
+    let table = super::tables::runs_table(study, std::slice::from_ref(row))
+        .with_column("cell", vec![index as u64])
+        .with_column("roll_extrema_deg", vec![extrema]);
     write_parquet(&path, &table, &[]).map_err(|e| CommandError::Runtime(e.to_string()))
 }
 
@@ -144,94 +155,95 @@ fn column<'a, T>(
         })
 }
 
-/// The runs of cell `index` from its part file in `dir`; `None` when there is none.
+/// Replicate `replicate` of cell `index` from its part file in `dir`; `None` when there
+/// is none.
 ///
 /// # Errors
-/// [`CommandError::Runtime`] for a part that cannot be read or does not hold the
-/// cell's replicates.
-pub fn read_part(
+/// [`CommandError::Runtime`] for a part that cannot be read or does not hold that run.
+pub fn read_run(
     dir: &Path,
     study: &StudyConfig,
     index: usize,
+    replicate: u64,
     cell: Cell,
-) -> Result<Option<Vec<RunRow>>, CommandError> {
-    let path = part_path(dir, index);
+) -> Result<Option<RunRow>, CommandError> {
+    let path = run_path(dir, index, replicate);
     if !path.exists() {
         return Ok(None);
     }
     let table = read_parquet(&path).map_err(|e| CommandError::Runtime(e.to_string()))?;
-    let f64s = |name: &str| {
+    let f64 = |name: &str| {
         column(&table, &path, name, |d| match d {
             ColumnData::F64(v) => Some(v),
             _ => None,
         })
+        .map(|v| v[0])
     };
-    let u64s = |name: &str| {
+    let u64 = |name: &str| {
         column(&table, &path, name, |d| match d {
             ColumnData::U64(v) => Some(v),
             _ => None,
         })
+        .map(|v| v[0])
     };
-    let bools = |name: &str| {
+    let bool = |name: &str| {
         column(&table, &path, name, |d| match d {
             ColumnData::Bool(v) => Some(v),
             _ => None,
         })
+        .map(|v| v[0])
     };
-    let i64s = |name: &str| {
+    let i64 = |name: &str| {
         column(&table, &path, name, |d| match d {
             ColumnData::I64(v) => Some(v),
             _ => None,
         })
+        .map(|v| v[0])
     };
-    let cell_column = u64s("cell")?;
-    let n = cell_column.len();
-    if n as u64 != study.replicates || cell_column.iter().any(|&c| c != index as u64) {
+    if !matches!(table.check(), Ok(1))
+        || u64("cell")? != index as u64
+        || u64("replicate")? != replicate
+    {
         return Err(CommandError::Runtime(format!(
-            "{}: holds {n} runs, expected the {} replicates of cell {index}",
-            path.display(),
-            study.replicates
+            "{}: does not hold run {replicate} of cell {index} alone",
+            path.display()
         )));
     }
-    let (replicate, seed) = (u64s("replicate")?, u64s("seed")?);
-    let (max_abs, std_deg, sig) = (
-        f64s("max_abs_roll_deg")?,
-        f64s("roll_std_deg")?,
-        f64s("roll_sig_amp_deg")?,
-    );
-    let crossings: Vec<&Vec<i64>> = study
+    let crossings: Vec<i64> = study
         .thresholds_deg
         .iter()
-        .map(|t| i64s(&format!("upcross_{t}")))
+        .map(|t| i64(&format!("upcross_{t}")))
         .collect::<Result<_, _>>()?;
-    let (capsized, capsize_time, diverged) = (
-        bools("capsized")?,
-        f64s("capsize_time_s")?,
-        bools("diverged")?,
-    );
-    let (exposure, cpu) = (f64s("exposure_s")?, f64s("cpu_s")?);
-    let rows = (0..n)
-        .map(|i| {
-            let counted = crossings.first().is_none_or(|c| c[i] >= 0);
-            RunRow {
-                cell,
-                replicate: replicate[i],
-                seed: seed[i],
-                roll: counted.then(|| RunRoll {
-                    max_abs_roll_deg: max_abs[i],
-                    roll_std_deg: std_deg[i],
-                    roll_sig_amp_deg: sig[i],
-                    upcrossings: crossings.iter().map(|c| c[i] as u64).collect(),
-                    capsized: capsized[i],
-                    exposure_s: exposure[i],
-                }),
-                capsize_time_s: capsize_time[i],
-                diverged: diverged[i],
-                cpu_s: cpu[i],
-            }
+    let extrema = column(&table, &path, "roll_extrema_deg", |d| match d {
+        ColumnData::F64List(v) => Some(v),
+        _ => None,
+    })?[0]
+        .clone();
+    let counted = crossings.first().is_none_or(|&c| c >= 0);
+    let capsized = bool("capsized")?;
+    let roll = if counted {
+        Some(RunRoll {
+            max_abs_roll_deg: f64("max_abs_roll_deg")?,
+            roll_std_deg: f64("roll_std_deg")?,
+            roll_sig_amp_deg: f64("roll_sig_amp_deg")?,
+            upcrossings: crossings.iter().map(|&c| c as u64).collect(),
+            capsized,
+            exposure_s: f64("exposure_s")?,
+            extrema_deg: extrema,
         })
-        .collect();
-    Ok(Some(rows))
+    } else {
+        None
+    };
+    Ok(Some(RunRow {
+        cell,
+        replicate,
+        seed: u64("seed")?,
+        roll,
+        capsize_time_s: f64("capsize_time_s")?,
+        diverged: bool("diverged")?,
+        max_lat_acc_m_s2: f64("max_lat_acc_m_s2")?,
+        cpu_s: f64("cpu_s")?,
+    }))
 }
 
 /// The grid indices of the cells of shard `shard` of `shards` (1-based): every
