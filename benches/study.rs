@@ -1,0 +1,54 @@
+//! Throughput of a study on one and on two threads (issue 5's scaling figure): a study
+//! of 16 runs (2 speeds × 4 relative headings × 2 replicates, the RoPax in the seed's
+//! sea, 120 s each at dt 0.05 s, 150 wave components, 60 s memory), written to a
+//! temporary folder with every table, through [`execute_study`] with `--threads 1` and
+//! `--threads 2`. Both include the per-speed set-up (one speed model per thread at a
+//! time) and the tables, as a user's study does.
+//!
+//! Run: `cargo bench --bench study`. Throughput is in runs per second; the ratio of the
+//! two is the scaling figure of the README.
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use rollrisk::commands::run::execute_study;
+use rollrisk::config::study::StudyConfig;
+
+/// The bench study, its ship file resolved against the crate's `configs/`.
+fn study(dir: &std::path::Path) -> StudyConfig {
+    let text = r#"
+ship = "ropax.toml"
+seed = 3
+replicates = 2
+exposure_s = 100.0
+ramp_s = 20.0
+speeds_kn = [8.0, 16.5]
+headings_deg = [0, 45, 90, 135]
+thresholds_deg = [5, 10]
+memory_s = 60.0
+[sea]
+spectrum = "jonswap"
+t1_s = [5.9]
+hs_m = [4.8]
+components = 150
+"#;
+    let base = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs");
+    let path = dir.join("bench_study.toml");
+    StudyConfig::from_text(text, &path, &base).expect("bench study")
+}
+
+fn bench_study(c: &mut Criterion) {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let study = study(dir.path());
+    let mut group = c.benchmark_group("study_16_runs");
+    group.sample_size(10);
+    group.throughput(Throughput::Elements(study.run_count()));
+    for threads in [1usize, 2] {
+        let out = dir.path().join(format!("threads_{threads}"));
+        group.bench_function(format!("threads_{threads}"), |b| {
+            b.iter(|| execute_study(&study, &out, threads, false, false).expect("study"));
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_study);
+criterion_main!(benches);
