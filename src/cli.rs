@@ -60,8 +60,13 @@ pub enum Command {
         #[arg(long, value_name = "N", default_value_t = 2)]
         threads: usize,
         /// Run only shard K of N (every N-th cell from the K-th) into DIR; combine the
-        /// shard folders with `rollrisk merge`.
-        #[arg(long, value_name = "K/N")]
+        /// shard folders with `rollrisk merge`. `auto` takes K and N from a Slurm job
+        /// array (K = SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN + 1, N =
+        /// SLURM_ARRAY_TASK_COUNT) or a Kubernetes indexed job (K = 1 +
+        /// JOB_COMPLETION_INDEX, N = ROLLRISK_SHARD_COUNT). `auto/N` gives N; in Slurm
+        /// K is then SLURM_ARRAY_TASK_ID of an array submitted as --array=1-N, so a
+        /// task resubmitted alone (--array=K) is still shard K of N (deploy/slurm/).
+        #[arg(long, value_name = "K/N|auto|auto/N")]
         shard: Option<String>,
         /// Continue an interrupted study in DIR: finished cells are kept.
         #[arg(long)]

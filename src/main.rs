@@ -93,14 +93,15 @@ fn run(cli: Cli) -> Exit {
                 eprintln!("rollrisk: error: --threads = {threads}: must be in [1, 1024]");
                 return Exit::Config;
             }
-            let shard = match shard.as_deref().map(parse_shard) {
+            let env = |name: &str| std::env::var_os(name).map(|v| v.to_string_lossy().into_owned());
+            let shard = match shard
+                .as_deref()
+                .map(|s| run::scheduler::resolve_shard(s, env))
+            {
                 None => (1, 1),
-                Some(Some(kn)) => kn,
-                Some(None) => {
-                    eprintln!(
-                        "rollrisk: error: --shard {}: must be K/N with 1 ≤ K ≤ N ≤ 1000000",
-                        shard.unwrap_or_default()
-                    );
+                Some(Ok(kn)) => kn,
+                Some(Err(e)) => {
+                    eprintln!("rollrisk: error: {e}");
                     return Exit::Config;
                 }
             };
@@ -203,13 +204,6 @@ fn run(cli: Cli) -> Exit {
             Err(e) => report(&e),
         },
     }
-}
-
-/// `K/N` with 1 ≤ K ≤ N ≤ 1 000 000.
-fn parse_shard(text: &str) -> Option<(u64, u64)> {
-    let (k, n) = text.split_once('/')?;
-    let (k, n): (u64, u64) = (k.trim().parse().ok()?, n.trim().parse().ok()?);
-    (1 <= k && k <= n && n <= 1_000_000).then_some((k, n))
 }
 
 fn main() -> ExitCode {

@@ -961,3 +961,67 @@ fn issue_5_bad_study_input() {
     Run::of(rollrisk().args(["run", "--threads", "0"]).arg(&path))
         .assert_rejected(&["--threads", "[1, 1024]"]);
 }
+
+/// Issue 7's `--shard auto`: outside a scheduler, and with a scheduler's variables out
+/// of range, one line naming the variables and the range, exit 2, nothing written.
+#[test]
+fn issue_7_shard_auto_refusals() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("study.toml");
+    std::fs::write(
+        &path,
+        config_text("quickstart.toml").replace(
+            "ship = \"ropax.toml\"",
+            &format!("ship = \"{}/ropax.toml\"", CONFIGS),
+        ),
+    )
+    .expect("write");
+    let out = dir.path().join("out");
+    let scheduler_vars = [
+        "SLURM_ARRAY_TASK_ID",
+        "SLURM_ARRAY_TASK_COUNT",
+        "SLURM_ARRAY_TASK_MIN",
+        "SLURM_ARRAY_TASK_MAX",
+        "SLURM_JOB_ID",
+        "JOB_COMPLETION_INDEX",
+        "ROLLRISK_SHARD_COUNT",
+    ];
+    let cases = [
+        (
+            "auto",
+            vec![],
+            vec![
+                "--shard auto",
+                "SLURM_ARRAY_TASK_ID",
+                "JOB_COMPLETION_INDEX",
+            ],
+        ),
+        (
+            "auto/4",
+            vec![("SLURM_ARRAY_TASK_ID", "5")],
+            vec!["SLURM_ARRAY_TASK_ID = \"5\"", "[1, 4]"],
+        ),
+        (
+            "auto/4",
+            vec![("SLURM_ARRAY_TASK_ID", "1"), ("SLURM_ARRAY_TASK_MIN", "0")],
+            vec!["SLURM_ARRAY_TASK_MIN = 0", "--array=1-4"],
+        ),
+        (
+            "auto",
+            vec![("JOB_COMPLETION_INDEX", "0")],
+            vec!["JOB_COMPLETION_INDEX", "ROLLRISK_SHARD_COUNT"],
+        ),
+    ];
+    for (shard, vars, needles) in cases {
+        let mut cmd = rollrisk();
+        for v in scheduler_vars {
+            cmd.env_remove(v);
+        }
+        cmd.envs(vars)
+            .args(["run", "--shard", shard, "--out"])
+            .arg(&out)
+            .arg(&path);
+        Run::of(&mut cmd).assert_rejected(&needles);
+        assert!(!out.exists(), "--shard {shard}: nothing may be written");
+    }
+}

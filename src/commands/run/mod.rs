@@ -38,6 +38,7 @@
 //! peaks-over-threshold columns and the lateral acceleration column.
 
 pub mod polar;
+pub mod scheduler;
 pub mod store;
 pub mod tables;
 
