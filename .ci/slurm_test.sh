@@ -56,6 +56,9 @@ cleanup() {
     [ -n "$munge_started" ] && stop_pid_file /run/munge/munged.pid
     rm -rf "$work"
     echo "== slurm: daemons stopped; $(($(date +%s) - started)) s in all"
+    # The three scenarios, as a closing line CI reads (only reached with all passed).
+    [ "$rc" -eq 0 ] && echo "slurm: 3 passed, 0 failed"
+    return "$rc"
 }
 trap cleanup EXIT
 
