@@ -40,6 +40,7 @@
 //! progress finish, starts no other, and the command says how to resume.
 
 pub mod polar;
+pub mod scheduler;
 pub mod store;
 pub mod tables;
 
