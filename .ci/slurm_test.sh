@@ -218,8 +218,9 @@ cat "$work"/r1/logs/rollrisk-study-*.out "$work"/r1/logs/rollrisk-merge-*.out
 compare "$work/r1"
 
 log "scenario 2: an array task cancelled mid-run, resubmitted alone, resumes"
-# 8 cells, 2 per task, one at a time (1 CPU each): cancelled after its first part file,
-# the task has its second cell left to do (a cell takes seconds).
+# 8 cells of 2 replicates, 2 cells per task, one run at a time (1 CPU each): cancelled
+# after its first part file (one finished run), the task has runs left to do (a run
+# takes seconds). scancel sends SIGTERM: the run in progress finishes and is kept.
 killed=2
 submitted=$("$submit" "$study" "$work/r2" "$shards")
 read -r _ array _ merge <<<"$submitted"
@@ -240,11 +241,12 @@ kept_stat=$(stat -c '%i %Y.%y' "$kept")
 echo "cancelled task ${array}_$killed with $done_before part file(s) in $parts"
 wait_jobs "$array"
 state=$(job_field "${array}_$killed" JobState)
-echo "task ${array}_$killed: $state; manifest: $(tr -d '\n ' <"$work/r2/shard_$killed/manifest.json" | grep -o '"cells":\[[0-9,]*\],"cells_done":[0-9]*')"
+echo "task ${array}_$killed: $state; manifest: $(tr -d '\n ' <"$work/r2/shard_$killed/manifest.json" | grep -o '"runs":[0-9]*,"runs_done":[0-9]*')"
 [ "$state" = CANCELLED ] || fail "task ${array}_$killed is $state, not CANCELLED"
-cells_done=$(grep -o '"cells_done": *[0-9]*' "$work/r2/shard_$killed/manifest.json" | grep -o '[0-9]*$')
-[ "$cells_done" -eq 0 ] || fail "the cancelled shard's manifest says $cells_done cells done: it was not cut mid-run"
-[ "$done_before" -lt 2 ] || fail "task $killed had finished $done_before of its 2 cells when cancelled: not mid-run"
+runs=$(grep -o '"runs": *[0-9]*' "$work/r2/shard_$killed/manifest.json" | grep -o '[0-9]*$')
+runs_done=$(grep -o '"runs_done": *[0-9]*' "$work/r2/shard_$killed/manifest.json" | grep -o '[0-9]*$')
+[ "$runs_done" -lt "$runs" ] || fail "the cancelled shard's manifest says $runs_done of $runs runs done: it was not cut mid-run"
+[ "$done_before" -lt "$runs" ] || fail "task $killed had finished $done_before of its $runs runs when cancelled: not mid-run"
 echo "merge job $merge: $(job_field "$merge" JobState) ($(job_field "$merge" Reason)); cancel it"
 scancel "$merge"
 if "$bin" merge "$work"/r2/shard_{1,2,3,4} --out "$work/r2/early" 2>"$work/early.err"; then

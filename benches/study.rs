@@ -1,9 +1,9 @@
 //! Throughput of a study on one and on two threads (issue 5's scaling figure): a study
-//! of 16 runs (2 speeds × 4 relative headings × 2 replicates, the RoPax in the seed's
-//! sea, 120 s each at dt 0.05 s, 150 wave components, 60 s memory), written to a
+//! of 8 runs (16.5 kn × 4 relative headings × 2 replicates, the RoPax in the seed's
+//! sea, 80 s each at dt 0.05 s, 150 wave components, 60 s memory), written to a
 //! temporary folder with every table, through [`execute_study`] with `--threads 1` and
-//! `--threads 2`. Both include the per-speed set-up (one speed model per thread at a
-//! time) and the tables, as a user's study does.
+//! `--threads 2`. Both include the per-speed set-up (strip theory and kernels, which
+//! use the pool's threads) and the tables, as a user's study does.
 //!
 //! Run: `cargo bench --bench study`. Throughput is in runs per second; the ratio of the
 //! two is the scaling figure of the README.
@@ -18,9 +18,9 @@ fn study(dir: &std::path::Path) -> StudyConfig {
 ship = "ropax.toml"
 seed = 3
 replicates = 2
-exposure_s = 100.0
+exposure_s = 60.0
 ramp_s = 20.0
-speeds_kn = [8.0, 16.5]
+speeds_kn = [16.5]
 headings_deg = [0, 45, 90, 135]
 thresholds_deg = [5, 10]
 memory_s = 60.0
@@ -38,7 +38,7 @@ components = 150
 fn bench_study(c: &mut Criterion) {
     let dir = tempfile::tempdir().expect("temp dir");
     let study = study(dir.path());
-    let mut group = c.benchmark_group("study_16_runs");
+    let mut group = c.benchmark_group("study_8_runs");
     group.sample_size(10);
     group.throughput(Throughput::Elements(study.run_count()));
     for threads in [1usize, 2] {

@@ -22,7 +22,8 @@
 //!   θ > u the extrapolated rate of |φ| peaks beyond θ per hour with its parametric
 //!   bootstrap interval at the cell's confidence. One peak is counted per excursion
 //!   beyond u, so within the data this rate estimates the upcrossing rate of θ; beyond
-//!   the data it is the estimate the counts cannot give. Needs [`MIN_PEAKS`] peaks.
+//!   the data it is the estimate the counts cannot give. Needs [`MIN_PEAKS`] peaks and
+//!   a level of at least [`POT_MIN_LEVEL_DEG`].
 //!   The excursions of one run are taken as independent (roll groups make the true
 //!   interval somewhat wider).
 
@@ -33,6 +34,11 @@ use super::extremes::{
 
 /// The quantile of a cell's excursion peaks that sets its peaks-over-threshold level.
 pub const POT_QUANTILE: f64 = 0.9;
+
+/// The lowest peaks-over-threshold level, degrees: a cell whose level would be lower
+/// has no roll to speak of (a symmetric ship in exact head or following seas rolls by
+/// round-off only) and gets no tail fit.
+pub const POT_MIN_LEVEL_DEG: f64 = 0.05;
 
 /// The roll of one run over its exposure.
 #[derive(Clone, Debug, PartialEq)]
@@ -138,7 +144,7 @@ pub struct CellStats {
 }
 
 /// The cell's peaks-over-threshold level and peaks (module docs); `None` without any
-/// excursion.
+/// excursion or with a level below [`POT_MIN_LEVEL_DEG`].
 fn cell_tail(runs: &[RunRoll]) -> Option<(CellTail, Vec<f64>)> {
     let mut amplitudes: Vec<f64> = runs
         .iter()
@@ -150,6 +156,9 @@ fn cell_tail(runs: &[RunRoll]) -> Option<(CellTail, Vec<f64>)> {
     amplitudes.sort_by(f64::total_cmp);
     let at = (POT_QUANTILE * (amplitudes.len() - 1) as f64).round() as usize;
     let u = amplitudes[at.min(amplitudes.len() - 1)];
+    if u < POT_MIN_LEVEL_DEG {
+        return None;
+    }
     let peaks: Vec<f64> = runs
         .iter()
         .flat_map(|r| excursion_peaks(&r.extrema_deg, u))
@@ -293,6 +302,19 @@ mod tests {
         );
         assert_relative_eq!(c.expected_max_roll_deg, 15.0);
         assert!(reduce_cell(&[], &[10.0], 0.95, 1).is_none());
+        // Round-off roll (a symmetric ship in head seas) gets no tail fit.
+        let still: Vec<RunRoll> = (0..4)
+            .map(|k| RunRoll {
+                extrema_deg: (0..100).map(|i| 1e-15 * f64::from(i % 3 + k)).collect(),
+                ..run(1e-13, [0, 0], false)
+            })
+            .collect();
+        assert!(
+            reduce_cell(&still, &[10.0, 25.0], 0.95, 1)
+                .unwrap()
+                .tail
+                .is_none()
+        );
         assert!(reduce_cell(&runs, &[10.0], 0.95, 1).is_none());
     }
 

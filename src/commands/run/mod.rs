@@ -260,15 +260,18 @@ fn speed_models(study: &StudyConfig) -> Result<(Ship, Vec<(RunConfig, SpeedModel
 }
 
 /// Run the cells of shard `shard` of `shards` (1-based) of `study` into the folder
-/// `dir` (one part file per finished cell, [`store`]); with `resume`, the cells whose
+/// `dir` (one part file per finished run, [`store`]); with `resume`, the runs whose
 /// part is there are kept and the others run.
 ///
 /// Without `resume` a finished run of the same study and shard in `dir` is run again
-/// from scratch; an interrupted one is refused (its finished cells are kept).
+/// from scratch; an interrupted one is refused (its finished runs are kept).
 ///
 /// # Errors
 /// [`CommandError::Runtime`] when `dir` holds another study's or shard's results, or
-/// an interrupted run of this one without `resume`; when a speed's model or a run's forces cannot be formed (a run that capsizes or diverges is a result, not an error).
+/// an interrupted run of this one without `resume`; when a speed's model or a run's
+/// forces cannot be formed (a run that capsizes or diverges is a result, not an
+/// error). [`CommandError::Interrupted`] after [`request_stop`], once the runs in
+/// progress are written.
 pub fn run_shard(
     study: &StudyConfig,
     dir: &Path,

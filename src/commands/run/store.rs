@@ -1,4 +1,4 @@
-//! A study folder on disk: one part file per finished cell and a manifest per shard.
+//! A study folder on disk: one part file per finished run and a manifest per shard.
 //!
 //! - `parts/cell_<index>_run_<replicate>.parquet`: one finished run (every column of
 //!   `runs.parquet`, the cell index, and the run's roll turning points as a list
