@@ -123,6 +123,36 @@ fn tables_text(dir: &std::path::Path) -> String {
     .collect()
 }
 
+/// The tables of one uninterrupted two-thread run of [`small_study`], computed once
+/// for every test that compares against it (the study's text, hence its tables, does
+/// not depend on the folder it is written in).
+fn reference_tables() -> &'static str {
+    static TABLES: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    TABLES.get_or_init(|| {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let study = small_study(dir.path());
+        let whole = dir.path().join("whole");
+        execute_study(&study, &whole, 2, false, false).expect("uninterrupted");
+        tables_text(&whole)
+    })
+}
+
+/// `rollrisk run --quiet --threads 1 --out OUT STUDY` started in the background, its
+/// stderr as given.
+fn spawn_study(
+    out: &std::path::Path,
+    study: &StudyConfig,
+    stderr: std::process::Stdio,
+) -> std::process::Child {
+    std::process::Command::new(env!("CARGO_BIN_EXE_rollrisk"))
+        .args(["run", "--quiet", "--threads", "1", "--out"])
+        .arg(out)
+        .arg(&study.path)
+        .stderr(stderr)
+        .spawn()
+        .expect("start rollrisk")
+}
+
 /// Three shards merged give the tables of one run; merge refuses a duplicated shard, a
 /// missing shard and a shard of another study, naming the shard.
 #[test]
@@ -130,8 +160,6 @@ fn inv_three_shards_merged_are_one_run() {
     use rollrisk::commands::run::{assemble, run_shard};
     let dir = tempfile::tempdir().expect("temp dir");
     let study = small_study(dir.path());
-    let single = dir.path().join("single");
-    execute_study(&study, &single, 2, false, false).expect("single run");
     let shard_dirs: Vec<_> = (1..=3)
         .map(|k| dir.path().join(format!("shard_{k}")))
         .collect();
@@ -149,7 +177,7 @@ fn inv_three_shards_merged_are_one_run() {
         shard_dirs[1].clone(),
     ];
     assemble(&order, &merged, 1, started).expect("merge");
-    assert_eq!(tables_text(&merged), tables_text(&single));
+    assert_eq!(tables_text(&merged), reference_tables());
     let refuse = |dirs: &[std::path::PathBuf], needle: &str| {
         let e = assemble(dirs, &dir.path().join("refused"), 1, started)
             .expect_err("merge must refuse")
@@ -215,16 +243,9 @@ fn parts_are_whole(dir: &std::path::Path) -> usize {
 fn inv_a_killed_study_resumes_to_the_same_tables() {
     let dir = tempfile::tempdir().expect("temp dir");
     let study = small_study(dir.path());
-    let whole = dir.path().join("whole");
-    execute_study(&study, &whole, 2, false, false).expect("uninterrupted");
     let out = dir.path().join("killed");
     let bin = env!("CARGO_BIN_EXE_rollrisk");
-    let mut child = std::process::Command::new(bin)
-        .args(["run", "--quiet", "--threads", "1", "--out"])
-        .arg(&out)
-        .arg(&study.path)
-        .spawn()
-        .expect("start rollrisk");
+    let mut child = spawn_study(&out, &study, std::process::Stdio::inherit());
     let first_part = out.join("parts").join("cell_000000_run_000000.parquet");
     wait_for(&first_part);
     child.kill().expect("SIGKILL");
@@ -241,11 +262,11 @@ fn inv_a_killed_study_resumes_to_the_same_tables() {
     assert_eq!(refused.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&refused.stderr).contains("interrupted"));
     execute_study(&study, &out, 2, false, true).expect("resumed");
-    assert_eq!(tables_text(&out), tables_text(&whole));
+    assert_eq!(tables_text(&out), reference_tables());
     // A finished study in its folder runs again from scratch without --resume, to the
     // same tables; another study's folder is refused.
     execute_study(&study, &out, 2, false, false).expect("rerun");
-    assert_eq!(tables_text(&out), tables_text(&whole));
+    assert_eq!(tables_text(&out), reference_tables());
     let other = StudyConfig::from_text(
         &study.text.replace("seed = 11", "seed = 12"),
         &study.path,
@@ -265,17 +286,8 @@ fn inv_a_killed_study_resumes_to_the_same_tables() {
 fn inv_an_interrupted_study_keeps_its_runs_and_says_how_to_resume() {
     let dir = tempfile::tempdir().expect("temp dir");
     let study = small_study(dir.path());
-    let whole = dir.path().join("whole");
-    execute_study(&study, &whole, 2, false, false).expect("uninterrupted");
     let out = dir.path().join("interrupted");
-    let bin = env!("CARGO_BIN_EXE_rollrisk");
-    let child = std::process::Command::new(bin)
-        .args(["run", "--quiet", "--threads", "1", "--out"])
-        .arg(&out)
-        .arg(&study.path)
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("start rollrisk");
+    let child = spawn_study(&out, &study, std::process::Stdio::piped());
     wait_for(&out.join("parts").join("cell_000000_run_000000.parquet"));
     let sent = std::process::Command::new("kill")
         .args(["-INT", &child.id().to_string()])
@@ -305,7 +317,7 @@ fn inv_an_interrupted_study_keeps_its_runs_and_says_how_to_resume() {
         "{kept} runs kept"
     );
     execute_study(&study, &out, 2, false, true).expect("resumed");
-    assert_eq!(tables_text(&out), tables_text(&whole));
+    assert_eq!(tables_text(&out), reference_tables());
 }
 
 /// Runs at one speed share the speed's hydrodynamics: two runs prepared from one
