@@ -205,6 +205,76 @@ impl Simd {
     }
 }
 
+/// [`polynomial_sin_cos`] with [`Fused`] arithmetic on four lanes, written with AVX2 +
+/// FMA intrinsics (the compiler does not vectorise the scalar function's quadrant
+/// selection): the same operations in the same order, so bit-identical to it lane by
+/// lane (test `inv_avx2_sin_cos_is_the_scalar_fused_one`).
+#[cfg(target_arch = "x86_64")]
+pub mod avx2 {
+    use std::arch::x86_64::{
+        __m256d, _mm256_add_epi64, _mm256_and_si256, _mm256_blendv_pd, _mm256_castpd_si256,
+        _mm256_castsi256_pd, _mm256_cmpeq_epi64, _mm256_fmadd_pd, _mm256_mul_pd,
+        _mm256_set1_epi64x, _mm256_set1_pd, _mm256_slli_epi64, _mm256_sub_pd, _mm256_xor_pd,
+    };
+
+    use super::{COS_COEFFS, PIO2_1, PIO2_2, PIO2_3, SHIFTER, SIN_COEFFS};
+
+    /// Horner's rule on four lanes.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn horner4(z: __m256d, c: &[f64; 6]) -> __m256d {
+        let mut p = _mm256_set1_pd(c[0]);
+        for &ci in &c[1..] {
+            p = _mm256_fmadd_pd(p, z, _mm256_set1_pd(ci));
+        }
+        p
+    }
+
+    /// (sin θ, cos θ) of four phases, |θ| ≤ [`REDUCTION_LIMIT_RAD`](super::REDUCTION_LIMIT_RAD)
+    /// (beyond it the reduction is not exact; the caller checks).
+    ///
+    /// # Safety
+    /// The CPU must have AVX2 and FMA ([`Simd::detect`](super::Simd::detect)).
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    #[must_use]
+    pub fn sin_cos4(theta: __m256d) -> (__m256d, __m256d) {
+        let shifter = _mm256_set1_pd(SHIFTER);
+        let shifted = _mm256_fmadd_pd(theta, _mm256_set1_pd(std::f64::consts::FRAC_2_PI), shifter);
+        let n = _mm256_sub_pd(shifted, shifter);
+        let minus_n = _mm256_xor_pd(n, _mm256_set1_pd(-0.0));
+        let r = _mm256_fmadd_pd(
+            minus_n,
+            _mm256_set1_pd(PIO2_3),
+            _mm256_fmadd_pd(
+                minus_n,
+                _mm256_set1_pd(PIO2_2),
+                _mm256_fmadd_pd(minus_n, _mm256_set1_pd(PIO2_1), theta),
+            ),
+        );
+        let z = _mm256_mul_pd(r, r);
+        let s = _mm256_fmadd_pd(_mm256_mul_pd(r, z), horner4(z, &SIN_COEFFS), r);
+        let c = _mm256_fmadd_pd(
+            _mm256_mul_pd(z, z),
+            horner4(z, &COS_COEFFS),
+            _mm256_fmadd_pd(_mm256_set1_pd(-0.5), z, _mm256_set1_pd(1.0)),
+        );
+        let quadrant = _mm256_castpd_si256(shifted);
+        let one = _mm256_set1_epi64x(1);
+        let two = _mm256_set1_epi64x(2);
+        let swap = _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_and_si256(quadrant, one), one));
+        let sin_abs = _mm256_blendv_pd(s, c, swap);
+        let cos_abs = _mm256_blendv_pd(c, s, swap);
+        let sin_sign = _mm256_slli_epi64::<62>(_mm256_and_si256(quadrant, two));
+        let cos_sign =
+            _mm256_slli_epi64::<62>(_mm256_and_si256(_mm256_add_epi64(quadrant, one), two));
+        (
+            _mm256_xor_pd(sin_abs, _mm256_castsi256_pd(sin_sign)),
+            _mm256_xor_pd(cos_abs, _mm256_castsi256_pd(cos_sign)),
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -269,5 +339,50 @@ mod tests {
         let (s, c) = run(&far);
         assert_eq!((s[3], c[3]), far[3].sin_cos());
         assert_eq!((s[0], c[0]), far[0].sin_cos());
+    }
+
+    /// The AVX2 four-lane sin/cos equals the scalar fused polynomial bit for bit (on a
+    /// CPU with AVX2 and FMA; the CI machines have them, elsewhere nothing to compare).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn inv_avx2_sin_cos_is_the_scalar_fused_one() {
+        use std::arch::x86_64::{_mm256_loadu_pd, _mm256_storeu_pd};
+        if Simd::detect() != Simd::Avx2Fma {
+            eprintln!("no AVX2 + FMA here: the four-lane path is never used");
+            return;
+        }
+        #[target_feature(enable = "avx2,fma")]
+        fn four(theta: &[f64; 4]) -> ([f64; 4], [f64; 4]) {
+            let (mut s, mut c) = ([0.0; 4], [0.0; 4]);
+            // SAFETY: four f64 in and out.
+            unsafe {
+                let (vs, vc) = avx2::sin_cos4(_mm256_loadu_pd(theta.as_ptr()));
+                _mm256_storeu_pd(s.as_mut_ptr(), vs);
+                _mm256_storeu_pd(c.as_mut_ptr(), vc);
+            }
+            (s, c)
+        }
+        let mut rng = Pcg64::seed_from_u64(11);
+        let mut phases: Vec<f64> = (-40..=40)
+            .map(|k| f64::from(k) * std::f64::consts::FRAC_PI_4)
+            .collect();
+        phases.extend([0.0, -0.0, 1e-300, -1e-300]);
+        for range in [4.0, 1.0e5, REDUCTION_LIMIT_RAD] {
+            phases.extend((0..40_000).map(|_| rng.random_range(-range..range)));
+        }
+        for chunk in phases.chunks_exact(4) {
+            let theta: [f64; 4] = chunk.try_into().expect("four");
+            // SAFETY: the CPU has AVX2 and FMA (checked above).
+            let (s, c) = unsafe { four(&theta) };
+            for l in 0..4 {
+                let (s0, c0) = polynomial_sin_cos::<Fused>(theta[l]);
+                assert_eq!(
+                    (s[l].to_bits(), c[l].to_bits()),
+                    (s0.to_bits(), c0.to_bits()),
+                    "θ = {:e}",
+                    theta[l]
+                );
+            }
+        }
     }
 }

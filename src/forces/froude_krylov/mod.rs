@@ -47,6 +47,7 @@
 
 pub mod panel;
 pub mod sectional;
+mod sectional_avx2;
 
 use nalgebra::Vector3;
 

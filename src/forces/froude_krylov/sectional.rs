@@ -102,6 +102,8 @@
 use nalgebra::Vector3;
 use rustfft::num_complex::Complex64;
 
+#[cfg(target_arch = "x86_64")]
+use super::sectional_avx2::{self, PassInput};
 use super::{Placement, PreparedWaves, WaveForce, WettedHull};
 use crate::error::WaveForceError;
 use crate::forces::Force6;
@@ -129,11 +131,16 @@ struct Segment {
 const FIELD_PARAMETERS: usize = 14;
 
 /// Number of wave sums per station (module docs).
-const SUMS: usize = 10;
+pub(super) const SUMS: usize = 10;
 
 /// Components per lane block of the hot loop: the partial sums of each wave sum, and
 /// the padding of a run's components (one AVX2 register of f64).
-const LANES: usize = 8;
+pub(super) const LANES: usize = 8;
+
+/// Partial sums per wave sum in the hot loop: one 256-bit register of f64, so that the
+/// ten field sums (or the six table sums) stay in the sixteen AVX2 registers; each lane
+/// block of [`LANES`] components adds into them in two halves.
+pub(super) const ACCUMULATORS: usize = 4;
 
 /// Columns of a run's table per station and heading node, each over the components:
 /// the amplitudes of the field's elevation term a·A·cos u and slope term a·A·k·sinc u
@@ -141,16 +148,16 @@ const LANES: usize = 8;
 /// complex amplitude times a·A, one real number per DOF: for the port–starboard
 /// symmetric section each DOF's force is purely real (heave, yaw lever) or purely
 /// imaginary (surge, sway, roll, pitch lever), see [`EXACT_IS_REAL`].
-const NODE_COLUMNS: usize = 8;
+pub(super) const NODE_COLUMNS: usize = 8;
 
 /// Whether the exact linear force of each DOF (surge / cos μ, sway, heave, roll, pitch
 /// lever / cos μ, yaw lever / cos μ) is real (its column holds Re E and the force is
 /// Σ cos θ · Re E) or imaginary (the column holds Im E, the force is −Σ sin θ · Im E).
-const EXACT_IS_REAL: [bool; 6] = [false, false, true, false, false, true];
+pub(super) const EXACT_IS_REAL: [bool; 6] = [false, false, true, false, false, true];
 
 /// Columns per station that do not depend on the heading: the depth-fit rates κ₁, κ₂
 /// (elevation term) and κ (slope term) of each component.
-const STATION_COLUMNS: usize = 3;
+pub(super) const STATION_COLUMNS: usize = 3;
 
 /// The local pressure field of one station (module docs): with w = h·(r − r_s) the
 /// in-plane along-wave offset, above the mean level p/ρg = Z + ζ + σw, below it
@@ -774,7 +781,8 @@ impl SectionalWaves {
             WalkStep::Rotate { .. } => false,
         };
         if simd == Simd::Reference || reference {
-            return self.station_sums_on::<Reference>(walk, step, si, node, frac, with_table);
+            return self
+                .station_sums_on::<Reference, false>(walk, step, si, node, frac, with_table);
         }
         #[cfg(target_arch = "x86_64")]
         if simd == Simd::Avx2Fma {
@@ -783,7 +791,7 @@ impl SectionalWaves {
             // of the call.
             return unsafe { self.station_sums_avx2_fma(walk, step, si, node, frac, with_table) };
         }
-        self.station_sums_on::<Plain>(walk, step, si, node, frac, with_table)
+        self.station_sums_on::<Plain, false>(walk, step, si, node, frac, with_table)
     }
 
     /// [`SectionalWaves::station_sums_on`] compiled for AVX2 and FMA.
@@ -799,7 +807,7 @@ impl SectionalWaves {
         frac: f64,
         with_table: bool,
     ) -> ([f64; SUMS], [f64; 6]) {
-        self.station_sums_on::<Fused>(walk, step, si, node, frac, with_table)
+        self.station_sums_on::<Fused, true>(walk, step, si, node, frac, with_table)
     }
 
     /// The wave sums of station `si` (module docs: S₀ … S₉ of the local field, and the
@@ -816,10 +824,11 @@ impl SectionalWaves {
     /// S₈ = Σ s κ₂ k e, S₁ = Σ s σ, S₄ = Σ s κ σ, S₆ = Σ c k σ, S₉ = Σ c κ k σ, and the
     /// forces Σ c Re E or −Σ s Im E ([`EXACT_IS_REAL`]). The components go in blocks
     /// of [`LANES`], element-wise over fixed-size arrays (the compiler vectorises them),
-    /// each sum in [`LANES`] partial sums added in lane order at the end: a fixed
+    /// each sum in [`ACCUMULATORS`] partial sums added in lane order at the end: a fixed
     /// order, so a run is reproducible bit for bit. Allocation-free.
     #[inline(always)]
-    fn station_sums_on<A: Arith>(
+    #[allow(clippy::needless_range_loop)] // lane `l` indexes several arrays at once
+    fn station_sums_on<A: Arith, const INTRINSICS: bool>(
         &self,
         walk: &mut PhaseWalk,
         step: WalkStep,
@@ -851,8 +860,8 @@ impl SectionalWaves {
             let lo = f64::from(lo);
             A::mul_add(frac, f64::from(hi) - lo, lo)
         };
-        let mut sums = [[0.0f64; LANES]; SUMS];
-        let mut exact = [[0.0f64; LANES]; 6];
+        let mut sums = [[0.0f64; ACCUMULATORS]; SUMS];
+        let mut exact = [[0.0f64; ACCUMULATORS]; 6];
         let blocks = p / LANES;
         let per_buffer = WALK_COMPONENTS / LANES;
         let mut buffer_start = 0;
@@ -860,6 +869,22 @@ impl SectionalWaves {
             let buffer_blocks = per_buffer.min(blocks - buffer_start);
             let range = buffer_start..buffer_start + buffer_blocks;
             match step {
+                #[cfg(target_arch = "x86_64")]
+                WalkStep::Start { t_s, xi_m } if INTRINSICS => {
+                    // SAFETY: as for the passes below; the phase bound was checked by
+                    // the caller (`station_sums`).
+                    unsafe {
+                        sectional_avx2::start_phasors(
+                            &omega[range.clone()],
+                            &wavenumber[range.clone()],
+                            &phase[range.clone()],
+                            t_s,
+                            xi_m,
+                            &mut walk.cos[..buffer_blocks],
+                            &mut walk.sin[..buffer_blocks],
+                        );
+                    }
+                }
                 WalkStep::Start { t_s, xi_m } => {
                     for (b, c) in range.clone().enumerate() {
                         let (om, k, ph) = (&omega[c], &wavenumber[c], &phase[c]);
@@ -871,6 +896,19 @@ impl SectionalWaves {
                     }
                 }
                 WalkStep::Rotate { shift_m, new_gap } => {
+                    #[cfg(target_arch = "x86_64")]
+                    if INTRINSICS && new_gap {
+                        // SAFETY: as for the passes below; |k Δξ| is a spacing's phase.
+                        unsafe {
+                            sectional_avx2::gap_rotation(
+                                &wavenumber[range.clone()],
+                                shift_m,
+                                &mut walk.rot_cos[..buffer_blocks],
+                                &mut walk.rot_sin[..buffer_blocks],
+                            );
+                        }
+                    }
+                    let new_gap = new_gap && !(INTRINSICS && cfg!(target_arch = "x86_64"));
                     for (b, c) in range.clone().enumerate() {
                         let k = &wavenumber[c];
                         let (rot_cos, rot_sin) = (&mut walk.rot_cos[b], &mut walk.rot_sin[b]);
@@ -889,7 +927,30 @@ impl SectionalWaves {
                 }
             }
             // Two passes over the buffer, the field sums then the table, so that each
-            // pass's partial sums stay in registers.
+            // pass's partial sums stay in registers; with `INTRINSICS` (only inside
+            // `station_sums_avx2_fma`) written out in AVX2 + FMA, bit-identical.
+            #[cfg(target_arch = "x86_64")]
+            if INTRINSICS {
+                let input = PassInput {
+                    cos: &walk.cos[..buffer_blocks],
+                    sin: &walk.sin[..buffer_blocks],
+                    wavenumber: &wavenumber[range.clone()],
+                    lower_node: &lo_blocks[range.clone()],
+                    upper_node: &hi_blocks[range.clone()],
+                    rates: &rate_blocks[range.clone()],
+                    frac,
+                };
+                // SAFETY: `INTRINSICS` is true only in `station_sums_avx2_fma`, called
+                // when the CPU has AVX2 and FMA; the slices have one length.
+                unsafe {
+                    sectional_avx2::field_pass(&input, &mut sums);
+                    if with_table {
+                        sectional_avx2::table_pass(&input, &EXACT_IS_REAL, &mut exact);
+                    }
+                }
+                buffer_start += buffer_blocks;
+                continue;
+            }
             for (b, c) in range.clone().enumerate() {
                 let k = &wavenumber[c];
                 let (cos, sin) = (&walk.cos[b], &walk.sin[b]);
@@ -901,24 +962,28 @@ impl SectionalWaves {
                     lanes_of(hi, 1),
                 );
                 let (k1, k2, kappa) = (lanes_of(rates, 0), lanes_of(rates, 1), lanes_of(rates, 2));
-                for l in 0..LANES {
-                    let e = lerp(e_lo[l], e_hi[l]);
-                    let sigma = lerp(s_lo[l], s_hi[l]);
-                    let ce = cos[l] * e;
-                    let ske = sin[l] * k[l] * e;
-                    let ss = sin[l] * sigma;
-                    let cks = cos[l] * k[l] * sigma;
-                    let (k1, k2, kappa) = (f64::from(k1[l]), f64::from(k2[l]), f64::from(kappa[l]));
-                    sums[0][l] += ce;
-                    sums[2][l] = A::mul_add(k1, ce, sums[2][l]);
-                    sums[3][l] = A::mul_add(k2, ce, sums[3][l]);
-                    sums[5][l] += ske;
-                    sums[7][l] = A::mul_add(k1, ske, sums[7][l]);
-                    sums[8][l] = A::mul_add(k2, ske, sums[8][l]);
-                    sums[1][l] += ss;
-                    sums[4][l] = A::mul_add(kappa, ss, sums[4][l]);
-                    sums[6][l] += cks;
-                    sums[9][l] = A::mul_add(kappa, cks, sums[9][l]);
+                for half in 0..LANES / ACCUMULATORS {
+                    for a in 0..ACCUMULATORS {
+                        let l = half * ACCUMULATORS + a;
+                        let e = lerp(e_lo[l], e_hi[l]);
+                        let sigma = lerp(s_lo[l], s_hi[l]);
+                        let ce = cos[l] * e;
+                        let ske = sin[l] * k[l] * e;
+                        let ss = sin[l] * sigma;
+                        let cks = cos[l] * k[l] * sigma;
+                        let (k1, k2, kappa) =
+                            (f64::from(k1[l]), f64::from(k2[l]), f64::from(kappa[l]));
+                        sums[0][a] += ce;
+                        sums[2][a] = A::mul_add(k1, ce, sums[2][a]);
+                        sums[3][a] = A::mul_add(k2, ce, sums[3][a]);
+                        sums[5][a] += ske;
+                        sums[7][a] = A::mul_add(k1, ske, sums[7][a]);
+                        sums[8][a] = A::mul_add(k2, ske, sums[8][a]);
+                        sums[1][a] += ss;
+                        sums[4][a] = A::mul_add(kappa, ss, sums[4][a]);
+                        sums[6][a] += cks;
+                        sums[9][a] = A::mul_add(kappa, cks, sums[9][a]);
+                    }
                 }
             }
             if with_table {
@@ -928,16 +993,19 @@ impl SectionalWaves {
                     for m in 0..6 {
                         let (lo, hi) = (lanes_of(lo_block, 2 + m), lanes_of(hi_block, 2 + m));
                         let real = EXACT_IS_REAL[m];
-                        for l in 0..LANES {
-                            let trig = if real { cos[l] } else { -sin[l] };
-                            exact[m][l] = A::mul_add(trig, lerp(lo[l], hi[l]), exact[m][l]);
+                        for half in 0..LANES / ACCUMULATORS {
+                            for a in 0..ACCUMULATORS {
+                                let l = half * ACCUMULATORS + a;
+                                let trig = if real { cos[l] } else { -sin[l] };
+                                exact[m][a] = A::mul_add(trig, lerp(lo[l], hi[l]), exact[m][a]);
+                            }
                         }
                     }
                 }
             }
             buffer_start += buffer_blocks;
         }
-        let fold = |lanes: &[f64; LANES]| lanes.iter().fold(0.0, |a, v| a + v);
+        let fold = |lanes: &[f64; ACCUMULATORS]| lanes.iter().fold(0.0, |a, v| a + v);
         (sums.map(|l| fold(&l)), exact.map(|l| fold(&l)))
     }
 }
