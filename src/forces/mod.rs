@@ -12,6 +12,7 @@ pub mod hydrostatic;
 pub mod manoeuvring;
 pub mod propeller;
 pub mod radiation;
+pub mod radiation_state_space;
 pub mod resistance;
 pub mod roll_damping;
 pub mod rudder;
