@@ -71,7 +71,7 @@ fn run_file(dir: &Path, memory_model: Option<&str>) -> std::path::PathBuf {
 #[test]
 fn inv_the_time_step_allocates_nothing_after_warm_up() {
     let dir = tempfile::tempdir().expect("temp dir");
-    for memory_model in [None] {
+    for memory_model in [None, Some("state_space")] {
         let prepared = simulate::prepare(&run_file(dir.path(), memory_model)).expect("prepare");
         let cfg = &prepared.config;
         let gear = SteeringGear {

@@ -502,9 +502,16 @@ fn inv_capsize_ends_the_run_with_flag_and_time() {
 /// scale): the roll resonates in the stern-quartering part of the turn — its peak roll
 /// between 8° and 25° and its roll period within 15 % of 19 s — and the steady heel is
 /// outward (to port in a starboard turn).
+/// The seed case with the convolution memory, run once for the tests that read it.
+fn seed_case() -> &'static rollrisk::commands::simulate::Outcome {
+    static SEED: std::sync::OnceLock<rollrisk::commands::simulate::Outcome> =
+        std::sync::OnceLock::new();
+    SEED.get_or_init(|| crate::common::run_config("configs/seed_turning_circle.toml").1)
+}
+
 #[test]
 fn val_seed_turning_circle_rolls_in_stern_quartering_seas() {
-    let (_, o) = crate::common::run_config("configs/seed_turning_circle.toml");
+    let o = seed_case();
     assert_eq!(o.end, RunEnd::Completed);
     let s = &o.summary;
     let sq = s
@@ -553,5 +560,76 @@ fn inv_seaway_mass_matrix_keeps_the_roll_period() {
     assert!(
         ship.seaway_mass_matrix(&a_inf, 2.0 * ship.roll_inertia_total_kg_m2)
             .is_err()
+    );
+}
+
+/// The state-space radiation memory against the convolution over the 1800 s seed case
+/// (issue 6): the significant roll amplitude 2σ_φ within 1 % of the convolution's.
+/// Printed, not asserted: the peak |roll| (a single extreme: 3 % apart with the
+/// kernels' own memory length, 0.3 % at 60 s), the pointwise difference and the heading
+/// after five turns — the two series drift apart in the second half of the run, as a
+/// turning ship in irregular waves amplifies any small difference in its track.
+#[test]
+fn val_state_space_memory_matches_the_convolution_in_the_seed_case() {
+    let convolution = seed_case();
+    let text = std::fs::read_to_string(crate::common::repo("configs/seed_turning_circle.toml"))
+        .expect("seed case");
+    let dir = tempfile::tempdir().expect("temp dir");
+    let body: String = text
+        .lines()
+        .filter(|l| !l.starts_with("ship ="))
+        .map(|l| {
+            if l.starts_with("output_interval_s") {
+                format!("{l}\nmemory_model = \"state_space\"\n")
+            } else {
+                format!("{l}\n")
+            }
+        })
+        .collect();
+    let p = prepare_inline(dir.path(), &body);
+    let fitted = p
+        .seaway
+        .as_ref()
+        .and_then(|s| s.model.state_space.as_ref())
+        .expect("state-space memory");
+    let states = fitted.n_states();
+    let state_space = rollrisk::commands::simulate::execute(&p);
+    assert_eq!(state_space.end, RunEnd::Completed);
+    let roll = |o: &rollrisk::commands::simulate::Outcome| -> Vec<f64> {
+        o.recording.eta.iter().map(|e| e[3].to_degrees()).collect()
+    };
+    let (a, b) = (roll(convolution), roll(&state_space));
+    assert_eq!(a.len(), b.len());
+    let peak = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // Standard deviation about the mean (the steady heel of the turn taken away).
+    let rms = |r: &[f64]| {
+        let mean = r.iter().sum::<f64>() / r.len() as f64;
+        (r.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / r.len() as f64).sqrt()
+    };
+    let t = &convolution.recording.t_s;
+    let early = t.iter().take_while(|&&t| t <= 1200.0).count();
+    let pointwise = |n: usize| {
+        a[..n]
+            .iter()
+            .zip(&b[..n])
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+    };
+    let yaw_end = |o: &rollrisk::commands::simulate::Outcome| {
+        o.recording.eta.last().expect("samples")[5].to_degrees()
+    };
+    let (peak_a, peak_b, rms_a, rms_b) = (peak(&a), peak(&b), rms(&a), rms(&b));
+    eprintln!(
+        "seed case, convolution vs state space ({states} states): peak |roll| {peak_a:.3}° vs \
+         {peak_b:.3}°, σ {rms_a:.3}° vs {rms_b:.3}°, max |Δφ| {:.3}° to 1200 s, {:.3}° to \
+         1800 s, heading at the end {:.2}° vs {:.2}°",
+        pointwise(early),
+        pointwise(a.len()),
+        yaw_end(convolution),
+        yaw_end(&state_space)
+    );
+    let (significant_a, significant_b) = (2.0 * rms_a, 2.0 * rms_b);
+    assert!(
+        (significant_b / significant_a - 1.0).abs() < 0.01,
+        "significant roll amplitude {significant_a}° vs {significant_b}°"
     );
 }

@@ -259,14 +259,18 @@ pub fn seaway_model(
     let wetted = ship.wetted_hull().map_err(|e| runtime("wetted hull", &e))?;
     let froude_krylov = FroudeKrylovModel::new(&wetted, sc.froude_krylov)
         .map_err(|e| runtime("Froude–Krylov model", &e))?;
-    let model = SeawayModel {
+    let mut model = SeawayModel {
         froude_krylov,
         excitation: Arc::new(excitation),
         radiation: Arc::new(data.radiation),
         kernels: Some(Arc::new(seakeeping_kernels(&kernels))),
         stages: sc.memory_stages,
+        state_space: None,
         wave_ramp_s: sc.wave_ramp_s,
     };
+    model
+        .fit_state_space(sc.memory_model, config.dt_s)
+        .map_err(|e| runtime("state-space memory", &e))?;
     Ok((mass, model, data.source, a44))
 }
 

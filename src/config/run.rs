@@ -9,7 +9,7 @@ use super::sea::{RawWaves, SeaState};
 use super::ship::ShipConfig;
 use super::toml_file::read_toml;
 use crate::error::ConfigError;
-use crate::forces::radiation::MemoryStages;
+use crate::forces::radiation::{MemoryModel, MemoryStages};
 use crate::forces::seaway::FroudeKrylovPath;
 use crate::units::knots_to_m_s;
 
@@ -66,6 +66,8 @@ pub struct RawRun {
     /// Memory force in the RK4 stages: `"interpolated"` (default), `"stage_velocity"`
     /// or `"frozen"`.
     pub memory_stages: Option<String>,
+    /// Radiation memory: `"convolution"` (default) or `"state_space"`.
+    pub memory_model: Option<String>,
     /// Start-up ramp of the wave amplitudes, s (default 20).
     pub wave_ramp_s: Option<f64>,
 }
@@ -81,6 +83,8 @@ pub struct SeawayConfig {
     pub memory_s: Option<f64>,
     /// Memory force in the RK4 stages.
     pub memory_stages: MemoryStages,
+    /// How the memory is evaluated: the convolution or the state-space approximation.
+    pub memory_model: MemoryModel,
     /// Start-up ramp, s.
     pub wave_ramp_s: f64,
 }
@@ -338,6 +342,7 @@ impl RunConfig {
                     ("froude_krylov", raw.froude_krylov.is_some()),
                     ("memory_s", raw.memory_s.is_some()),
                     ("memory_stages", raw.memory_stages.is_some()),
+                    ("memory_model", raw.memory_model.is_some()),
                     ("wave_ramp_s", raw.wave_ramp_s.is_some()),
                 ] {
                     if given {
@@ -375,6 +380,17 @@ impl RunConfig {
                         ));
                     }
                 };
+                let memory_model = match raw.memory_model.as_deref() {
+                    None | Some("convolution") => MemoryModel::Convolution,
+                    Some("state_space") => MemoryModel::StateSpace,
+                    Some(other) => {
+                        return Err(c.error(
+                            "memory_model",
+                            format!("\"{other}\""),
+                            "\"convolution\" or \"state_space\"",
+                        ));
+                    }
+                };
                 let memory_s = match raw.memory_s {
                     None => None,
                     Some(m) => {
@@ -393,6 +409,7 @@ impl RunConfig {
                     froude_krylov,
                     memory_s,
                     memory_stages,
+                    memory_model,
                     wave_ramp_s,
                 })
             }

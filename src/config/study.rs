@@ -16,6 +16,7 @@
 //! confidence = 0.95            # two-sided level of the intervals (default 0.95)
 //! froude_krylov = "sectional"  # or "panel" (default "sectional")
 //! memory_s = 60.0              # radiation memory (default: the kernels' own)
+//! memory_model = "convolution"  # or "state_space" (default "convolution")
 //! output = "results/polar"     # study folder, relative to the working directory
 //!                              # (default results/<file stem>; `--out` overrides)
 //!
@@ -138,6 +139,8 @@ pub struct RawStudy {
     pub froude_krylov: Option<String>,
     /// Radiation memory, s.
     pub memory_s: Option<f64>,
+    /// Radiation memory: `"convolution"` or `"state_space"`.
+    pub memory_model: Option<String>,
     /// Study folder.
     pub output: Option<PathBuf>,
     /// The sea states.
@@ -242,6 +245,8 @@ pub struct StudyConfig {
     pub froude_krylov: String,
     /// Radiation memory, s.
     pub memory_s: Option<f64>,
+    /// Radiation memory model.
+    pub memory_model: crate::forces::radiation::MemoryModel,
     /// Study folder (before `--out`).
     pub output: PathBuf,
     /// Manoeuvre of each run.
@@ -377,6 +382,17 @@ impl RawStudy {
                 "\"sectional\" or \"panel\"",
             ));
         }
+        let memory_model = match self.memory_model.as_deref() {
+            None | Some("convolution") => crate::forces::radiation::MemoryModel::Convolution,
+            Some("state_space") => crate::forces::radiation::MemoryModel::StateSpace,
+            Some(other) => {
+                return Err(c.error(
+                    "memory_model",
+                    format!("\"{other}\""),
+                    "\"convolution\" or \"state_space\"",
+                ));
+            }
+        };
         let memory_s = match self.memory_s {
             Some(m) => Some(c.in_open_closed("memory_s", m, 0.0, 600.0, "s")?),
             None => None,
@@ -401,6 +417,7 @@ impl RawStudy {
             confidence,
             froude_krylov,
             memory_s,
+            memory_model,
             output: self
                 .output
                 .clone()

@@ -139,6 +139,19 @@ pub enum MemoryStages {
     Interpolated,
 }
 
+/// How the memory force is computed: the convolution of this module, or the
+/// state-space approximation of
+/// [`radiation_state_space`](crate::forces::radiation_state_space) (cost independent
+/// of the memory length).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum MemoryModel {
+    /// The trapezoid convolution over the ring buffer (the default).
+    #[default]
+    Convolution,
+    /// Sums of complex exponentials fitted to each kernel entry at start-up.
+    StateSpace,
+}
+
 /// One kept kernel entry: influenced DOF i, radiating DOF j (0 surge … 5 yaw).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct KernelPair {

@@ -35,7 +35,10 @@
 //!    negative real z gives Im λ = π/h_k, an oscillation at the samples' Nyquist
 //!    frequency.
 //! 4. The residues are refitted by linear least squares on all K samples: unknowns Re c_r
-//!    and Im c_r, columns Re z_rᵐ and −Im z_rᵐ (Re c_r only for a real pole).
+//!    and Im c_r, columns Re z_rᵐ and −Im z_rᵐ (Re c_r only for a real pole), plus one
+//!    row, weighted by [`DC_WEIGHT`], that holds the fit's integral Re Σ_r (−c_r/λ_r)
+//!    to the trapezoid integral of the samples: the zero-frequency damping b(0) − b∞,
+//!    which the samples' fit alone leaves free and a turning ship feels.
 //!
 //! The order is the smallest M = 2, 4, 6, … ≤ [`MAX_ORDER`] (and ≤ L) whose fit has
 //! max_m |k_fit(t_m) − k_m| ≤ `tolerance` · max_m |k_m|; the default tolerance is
@@ -137,6 +140,14 @@ use crate::hydro::retardation::RetardationKernels;
 /// convolution's resampling errs by up to 2 % at 5 rad/s, see
 /// [`crate::forces::radiation`]).
 pub const DEFAULT_TOLERANCE: f64 = 0.01;
+
+/// Weight of the zero-frequency row in the residue fit, against one per sample: the
+/// fitted kernel's integral ∫₀^∞ k dt (= b(0) − b∞, the damping the memory gives a
+/// steady or slow motion: sway and yaw in a turn) is held to the trapezoid integral of
+/// the samples that the convolution uses. Without it the RoPax's yaw kernel fitted to
+/// 0.1 % of its peak gave 3.5e6 N·m·s of yaw damping at zero frequency where the
+/// convolution gives −2e4, and the turning circles drifted apart.
+pub const DC_WEIGHT: f64 = 1.0e3;
 
 /// Largest model order M tried. The smooth kernels of the tests need order 2 to 4 at
 /// 1 %; 40 leaves room for the ripple that truncated frequency data put into real
@@ -275,6 +286,7 @@ fn fit_residues(
     samples: &[f64],
     poles: &[Complex64],
     step_s: f64,
+    dc_weight: f64,
 ) -> Option<(Vec<Complex64>, f64)> {
     // A real discrete pole (λ real, or Im λ = π/h from a negative z) has a real residue.
     let real: Vec<bool> = poles
@@ -287,7 +299,22 @@ fn fit_residues(
     let unknowns: usize = real.iter().map(|&r| if r { 1 } else { 2 }).sum();
     let k = samples.len();
     let powers = |m: usize, pole: Complex64| (pole * (m as f64 * step_s)).exp();
-    let mut design = DMatrix::<f64>::zeros(k, unknowns);
+    // Rows 0 … K − 1: the samples; row K: the zero-frequency constraint (module docs).
+    let mut design = DMatrix::<f64>::zeros(k + 1, unknowns);
+    let mut column = 0;
+    for (pole, &is_real) in poles.iter().zip(&real) {
+        // ∫₀^∞ Re(c e^{λt}) dt = Re(−c/λ) = −Re c Re(1/λ) + Im c Im(1/λ), in samples
+        // (divided by the step), weighted.
+        let inverse = pole.inv() / step_s;
+        design[(k, column)] = -dc_weight * inverse.re;
+        column += 1;
+        if !is_real {
+            design[(k, column)] = dc_weight * inverse.im;
+            column += 1;
+        }
+    }
+    let trapezoid = samples.iter().sum::<f64>()
+        - 0.5 * (samples.first().copied().unwrap_or(0.0) + samples.last().copied().unwrap_or(0.0));
     for m in 0..k {
         let mut column = 0;
         for (pole, &is_real) in poles.iter().zip(&real) {
@@ -300,7 +327,8 @@ fn fit_residues(
             }
         }
     }
-    let rhs = DMatrix::from_column_slice(k, 1, samples);
+    let mut rhs = DMatrix::from_column_slice(k + 1, 1, &[samples, &[0.0]].concat());
+    rhs[(k, 0)] = dc_weight * trapezoid;
     let solution = least_squares(design.clone(), rhs)?;
     let mut residues = Vec::with_capacity(poles.len());
     let mut column = 0;
@@ -316,7 +344,7 @@ fn fit_residues(
             column += 2;
         }
     }
-    let fitted: DVector<f64> = design * solution.column(0);
+    let fitted: DVector<f64> = design.rows(0, k) * solution.column(0);
     let error = fitted
         .iter()
         .zip(samples)
@@ -326,7 +354,12 @@ fn fit_residues(
 
 /// Fit one kernel entry (samples at `step_s`) with the smallest order meeting
 /// `tolerance` (module docs).
-fn fit_entry(samples: &[f64], step_s: f64, tolerance: f64) -> Result<EntryFit, FitFailure> {
+fn fit_entry(
+    samples: &[f64],
+    step_s: f64,
+    tolerance: f64,
+    dc_weight: f64,
+) -> Result<EntryFit, FitFailure> {
     let peak = samples.iter().fold(0.0f64, |m, k| m.max(k.abs()));
     let k = samples.len();
     let pencil = (k / 3).min(MAX_PENCIL_PARAMETER);
@@ -361,7 +394,7 @@ fn fit_entry(samples: &[f64], step_s: f64, tolerance: f64) -> Result<EntryFit, F
         let Some(poles) = pencil_poles(&v, order, step_s).filter(|p| !p.is_empty()) else {
             continue;
         };
-        let Some((residues, error)) = fit_residues(&scaled, &poles, step_s) else {
+        let Some((residues, error)) = fit_residues(&scaled, &poles, step_s, dc_weight) else {
             continue;
         };
         if error < failure.best_error {
@@ -432,6 +465,23 @@ impl StateSpaceMemory {
         dt_s: f64,
         tolerance: f64,
     ) -> Result<Self, HydroError> {
+        Self::with_zero_frequency(kernels, dt_s, tolerance, true)
+    }
+
+    /// [`StateSpaceMemory::new`], with (`hold_zero_frequency`) or without the
+    /// zero-frequency row of the residue fit ([`DC_WEIGHT`]): without it a kernel that is
+    /// exactly a sum of exponentials is recovered exactly (the samples' trapezoid integral
+    /// differs from the sum's integral by the rule's O(h²) error and the tail beyond T).
+    ///
+    /// # Errors
+    /// As [`StateSpaceMemory::new`].
+    pub fn with_zero_frequency(
+        kernels: &RetardationKernels,
+        dt_s: f64,
+        tolerance: f64,
+        hold_zero_frequency: bool,
+    ) -> Result<Self, HydroError> {
+        let dc_weight = if hold_zero_frequency { DC_WEIGHT } else { 0.0 };
         if !(tolerance.is_finite() && tolerance > 0.0 && tolerance < 1.0) {
             return Err(HydroError::Kernel(format!(
                 "state-space radiation memory tolerance {tolerance}: must be finite and in \
@@ -446,18 +496,20 @@ impl StateSpaceMemory {
         offsets.push(0);
         for pair in &pairs {
             let (i, j) = (pair.influenced, pair.radiating);
-            let fit = fit_entry(kernels.entry(i, j), kernels.dt_s, tolerance).map_err(|f| {
-                HydroError::Kernel(format!(
-                    "state-space fit of kernel entry ({}, {}): no order up to {} fits within \
+            let fit = fit_entry(kernels.entry(i, j), kernels.dt_s, tolerance, dc_weight).map_err(
+                |f| {
+                    HydroError::Kernel(format!(
+                        "state-space fit of kernel entry ({}, {}): no order up to {} fits within \
                      the tolerance {tolerance:.3e} of max |k|; best max error {:.3e} (order \
                      {}); raise the tolerance or use the convolution memory",
-                    i + 1,
-                    j + 1,
-                    f.max_order,
-                    f.best_error,
-                    f.best_order
-                ))
-            })?;
+                        i + 1,
+                        j + 1,
+                        f.max_order,
+                        f.best_error,
+                        f.best_order
+                    ))
+                },
+            )?;
             fits.push(PairFit {
                 pair: *pair,
                 order: fit.order,
@@ -842,7 +894,26 @@ mod tests {
         };
         let kernels = synthetic_kernels(0.05, 401, kernel);
         let dt_s = 0.04;
-        let mut memory = StateSpaceMemory::new(&kernels, dt_s, DEFAULT_TOLERANCE).unwrap();
+        let mut memory =
+            StateSpaceMemory::with_zero_frequency(&kernels, dt_s, DEFAULT_TOLERANCE, false)
+                .unwrap();
+        // With the zero-frequency row the fit's integral is the samples' trapezoid one.
+        let held = StateSpaceMemory::new(&kernels, dt_s, DEFAULT_TOLERANCE).unwrap();
+        for (p, (i, j)) in [(2, 2), (4, 2)].into_iter().enumerate() {
+            let samples = kernels.entry(i, j);
+            let trapezoid = 0.05
+                * (samples.iter().sum::<f64>() - 0.5 * (samples[0] + samples[samples.len() - 1]));
+            let integral: f64 = held
+                .poles(p)
+                .iter()
+                .zip(held.residues(p))
+                .map(|(l, c)| (-c / l).re)
+                .sum();
+            assert!(
+                (integral - trapezoid).abs() < 1e-6 * trapezoid.abs(),
+                "({i}, {j}): ∫ fit {integral} vs trapezoid {trapezoid}"
+            );
+        }
         report(&memory);
         let fits = memory.fit_report();
         assert_eq!(fits.len(), 2);

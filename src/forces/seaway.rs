@@ -53,7 +53,17 @@ use super::diffraction::{DiffractionError, DiffractionForce};
 use super::froude_krylov::panel::{PanelFroudeKrylov, PanelOptions};
 use super::froude_krylov::sectional::{SectionalFroudeKrylov, SectionalWaves};
 use super::froude_krylov::{PreparedWaves, WaveForce, WettedHull};
-use super::radiation::{MemoryStages, RadiationMemory};
+use super::radiation::{MemoryModel, MemoryStages, RadiationMemory};
+use super::radiation_state_space::{DEFAULT_TOLERANCE, StateSpaceMemory};
+
+/// Error bound of the state-space fit of each kernel entry in the simulation: the
+/// largest deviation over the memory length as a fraction of the entry's peak
+/// ([`radiation_state_space`](super::radiation_state_space)), a tenth of that module's
+/// [`DEFAULT_TOLERANCE`]. The bound is on the kernel, but a lightly damped roll feels
+/// b₄₄ at its natural frequency, where the RoPax's roll damping is under 1 % of its
+/// peak: at 1 % the fitted b₄₄(ω_φ) erred by 16 % and the seed case's peak roll by 6 %;
+/// at 0.1 % by 0.8 % (orders 8–14 per entry, 76 complex states for the RoPax).
+pub const STATE_SPACE_TOLERANCE: f64 = 0.1 * DEFAULT_TOLERANCE;
 use super::{Actuators, Force6, ForceModel};
 use crate::error::{HydroError, WaveForceError};
 use crate::hydro::coefficients::{ExcitationForces, RadiationCoefficients};
@@ -129,8 +139,35 @@ pub struct SeawayModel {
     pub kernels: Option<Arc<RetardationKernels>>,
     /// Treatment of the memory force inside the RK4 stages.
     pub stages: MemoryStages,
+    /// The state-space approximation of `kernels`, fitted once at the runs' step
+    /// (`None`: the convolution; [`SeawayModel::fit_state_space`]).
+    pub state_space: Option<Arc<StateSpaceMemory>>,
     /// Duration of the start-up ramp of the wave amplitudes, s (0: none).
     pub wave_ramp_s: f64,
+}
+
+/// The radiation memory of one run: the convolution or its state-space approximation
+/// (the same interface, [`super::radiation`] and [`super::radiation_state_space`]).
+#[derive(Clone, Debug)]
+enum Memory {
+    Convolution(RadiationMemory),
+    StateSpace(StateSpaceMemory),
+}
+
+impl Memory {
+    fn stage_force(&self, stages: MemoryStages, fraction: f64, velocity: &[f64; 6]) -> [f64; 6] {
+        match self {
+            Self::Convolution(m) => m.stage_force(stages, fraction, velocity),
+            Self::StateSpace(m) => m.stage_force(stages, fraction, velocity),
+        }
+    }
+
+    fn push(&mut self, velocity: &[f64; 6]) {
+        match self {
+            Self::Convolution(m) => m.push(velocity),
+            Self::StateSpace(m) => m.push(velocity),
+        }
+    }
 }
 
 /// A copy of `kernels` with every entry outside [`MEMORY_DOFS`] × [`MEMORY_DOFS`] zero.
@@ -173,15 +210,42 @@ impl FroudeKrylovModel {
 }
 
 impl SeawayModel {
+    /// With `model` [`MemoryModel::StateSpace`], fit the state-space approximation of
+    /// the kernels at the runs' step `dt_s` once, to be shared by every run
+    /// ([`STATE_SPACE_TOLERANCE`]); with the convolution, or without kernels, nothing.
+    ///
+    /// # Errors
+    /// [`SeawayError::Memory`] when an entry cannot be fitted within the tolerance (the
+    /// message names it) or the step does not suit the kernels.
+    pub fn fit_state_space(&mut self, model: MemoryModel, dt_s: f64) -> Result<(), SeawayError> {
+        self.state_space = match (model, &self.kernels) {
+            (MemoryModel::StateSpace, Some(k)) => Some(Arc::new(StateSpaceMemory::new(
+                k,
+                dt_s,
+                STATE_SPACE_TOLERANCE,
+            )?)),
+            _ => None,
+        };
+        Ok(())
+    }
+
     /// The per-run forces for the realisation `waves` at the simulation step `dt_s`.
     /// Allocates the run's tables and memory history once.
     ///
     /// # Errors
     /// [`SeawayError`] when the waves, the excitation data or the kernels are unusable.
     pub fn start_run(&self, waves: &WaveComponents, dt_s: f64) -> Result<SeaForces, SeawayError> {
-        let memory = match &self.kernels {
-            Some(k) => Some(RadiationMemory::new(k, dt_s)?),
-            None => None,
+        let memory = match (&self.kernels, &self.state_space) {
+            (Some(_), Some(fitted)) if (fitted.dt_s() - dt_s).abs() <= 1e-12 * dt_s => {
+                Some(Memory::StateSpace(StateSpaceMemory::clone(fitted)))
+            }
+            (Some(k), Some(_)) => Some(Memory::StateSpace(StateSpaceMemory::new(
+                k,
+                dt_s,
+                STATE_SPACE_TOLERANCE,
+            )?)),
+            (Some(k), None) => Some(Memory::Convolution(RadiationMemory::new(k, dt_s)?)),
+            (None, _) => None,
         };
         Ok(SeaForces {
             froude_krylov: self.froude_krylov.start(waves)?,
@@ -201,7 +265,7 @@ impl SeawayModel {
 pub struct SeaForces {
     froude_krylov: FroudeKrylovRun,
     diffraction: DiffractionForce,
-    memory: Option<RadiationMemory>,
+    memory: Option<Memory>,
     stages: MemoryStages,
     wave_ramp_s: f64,
     dt_s: f64,

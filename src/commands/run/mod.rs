@@ -206,6 +206,7 @@ fn template(study: &StudyConfig, ship: &ShipConfig, speed_kn: f64) -> RunConfig 
             },
             memory_s: study.memory_s,
             memory_stages: MemoryStages::default(),
+            memory_model: study.memory_model,
             wave_ramp_s: crate::config::run::DEFAULT_WAVE_RAMP_S,
         }),
     }
