@@ -163,6 +163,15 @@ fn seaway(c: &mut Criterion) {
     group.bench_function("force_evaluation_in_waves", |b| {
         b.iter(|| forces.evaluate(black_box(&state), black_box(&actuators), 100.0))
     });
+    // One RK4 step in waves: four force evaluations, the mass matrix solves and the
+    // state updates (the memory history is pushed by the run loop, not here).
+    group.bench_function("rk4_step_in_waves", |b| {
+        b.iter(|| {
+            prepared
+                .simulator
+                .step(black_box(&state), black_box(&actuators), 100.0)
+        })
+    });
     group.bench_function("phasor_floor", |b| {
         b.iter(|| {
             phasor_floor(

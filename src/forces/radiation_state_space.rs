@@ -42,7 +42,11 @@
 //!
 //! The order is the smallest M = 2, 4, 6, … ≤ [`MAX_ORDER`] (and ≤ L) whose fit has
 //! max_m |k_fit(t_m) − k_m| ≤ `tolerance` · max_m |k_m|; the default tolerance is
-//! [`DEFAULT_TOLERANCE`]. When no order meets it the constructor fails, naming the entry.
+//! [`DEFAULT_TOLERANCE`]. An entry that no order fits within the tolerance with the
+//! zero-frequency row (a kernel cut off by a short memory length before it has decayed:
+//! the RoPax's heave kernel at 30 s, still 0.3 % of its peak there) is fitted without
+//! it ([`PairFit::zero_frequency_held`] says which). When no order meets the tolerance
+//! either way the constructor fails, naming the entry.
 //! [`StateSpaceMemory::fit_report`] gives each pair's order, state count and achieved
 //! error.
 //!
@@ -189,6 +193,10 @@ pub struct PairFit {
     pub states: usize,
     /// Achieved max |k_fit − k| over the kernel samples, as a fraction of max |k|.
     pub max_error_fraction: f64,
+    /// Whether the fit's zero-frequency damping was held to the samples' ([`DC_WEIGHT`]);
+    /// false where the entry could not be fitted within the tolerance with it (or it
+    /// was not asked for).
+    pub zero_frequency_held: bool,
 }
 
 /// The fitted exponentials of one entry.
@@ -496,8 +504,21 @@ impl StateSpaceMemory {
         offsets.push(0);
         for pair in &pairs {
             let (i, j) = (pair.influenced, pair.radiating);
-            let fit = fit_entry(kernels.entry(i, j), kernels.dt_s, tolerance, dc_weight).map_err(
-                |f| {
+            // The zero-frequency row first; where no order meets the tolerance with it
+            // (a kernel cut off at a short memory length before it has decayed: the
+            // samples' integral is then not that of any decaying sum), without it.
+            let samples = kernels.entry(i, j);
+            let held = fit_entry(samples, kernels.dt_s, tolerance, dc_weight);
+            let zero_frequency_held = dc_weight > 0.0 && held.is_ok();
+            let fit = held
+                .or_else(|f| {
+                    if dc_weight > 0.0 {
+                        fit_entry(samples, kernels.dt_s, tolerance, 0.0)
+                    } else {
+                        Err(f)
+                    }
+                })
+                .map_err(|f| {
                     HydroError::Kernel(format!(
                         "state-space fit of kernel entry ({}, {}): no order up to {} fits within \
                      the tolerance {tolerance:.3e} of max |k|; best max error {:.3e} (order \
@@ -508,13 +529,13 @@ impl StateSpaceMemory {
                         f.best_error,
                         f.best_order
                     ))
-                },
-            )?;
+                })?;
             fits.push(PairFit {
                 pair: *pair,
                 order: fit.order,
                 states: fit.poles.len(),
                 max_error_fraction: fit.max_error_fraction,
+                zero_frequency_held,
             });
             poles.extend_from_slice(&fit.poles);
             residues.extend_from_slice(&fit.residues);
