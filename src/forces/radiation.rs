@@ -84,7 +84,7 @@
 //! (c) is the default.
 //!
 //! ```
-//! # use rollrisk::forces::radiation::{MemoryStages, RadiationMemory};
+//! # use rollrisk::forces::radiation::{MemoryForce, MemoryStages, RadiationMemory};
 //! # use rollrisk::hydro::retardation::RetardationKernels;
 //! # use nalgebra::Matrix6;
 //! # let mut values = vec![vec![0.0; 101]; 36];
@@ -161,6 +161,118 @@ pub struct KernelPair {
     pub radiating: usize,
 }
 
+/// The part of the memory force that the convolution and the state-space model
+/// ([`crate::forces::radiation_state_space`]) share: the kept pairs, the weight of the
+/// current velocity per pair, and the lag part at both ends of the current step. Each
+/// model computes H_{n+1} in its own push and hands it over with
+/// [`LagForce::advance`]; the stage forces are then the same for both.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LagForce {
+    /// The kept (i, j) pairs.
+    pairs: Vec<KernelPair>,
+    /// Per pair, the weight of the current velocity: ½ Δt k_ij(0) for the convolution,
+    /// its state-space analog otherwise; kg/s (or its rotational equivalents).
+    lag_zero_weights: Vec<f64>,
+    /// ν(t_n): the last pushed velocity (the τ = 0 sample of the frozen force).
+    latest: [f64; 6],
+    /// H_n: the lag part at t_n, N or N·m.
+    history_now: [f64; 6],
+    /// H_{n+1}: the lag part at t_{n+1} (from velocities up to ν(t_n)), N or N·m.
+    history_next: [f64; 6],
+}
+
+impl LagForce {
+    /// The pairs and their current-velocity weights (one per pair), at rest.
+    #[must_use]
+    pub fn new(pairs: Vec<KernelPair>, lag_zero_weights: Vec<f64>) -> Self {
+        debug_assert_eq!(pairs.len(), lag_zero_weights.len());
+        Self {
+            pairs,
+            lag_zero_weights,
+            latest: [0.0; 6],
+            history_now: [0.0; 6],
+            history_next: [0.0; 6],
+        }
+    }
+
+    /// The kept entries, in row-major order.
+    #[must_use]
+    pub fn pairs(&self) -> &[KernelPair] {
+        &self.pairs
+    }
+
+    /// At rest: no velocity pushed yet.
+    pub fn reset(&mut self) {
+        self.latest = [0.0; 6];
+        self.history_now = [0.0; 6];
+        self.history_next = [0.0; 6];
+    }
+
+    /// ν(t_n) was pushed and the model computed `next` = H_{n+1}: H_n becomes the
+    /// previous H_{n+1}.
+    pub fn advance(&mut self, velocity: &[f64; 6], next: [f64; 6]) {
+        self.latest = *velocity;
+        self.history_now = self.history_next;
+        self.history_next = next;
+    }
+
+    /// Add the τ = 0 term −w_ij ν_j to a lag part.
+    fn with_lag_zero(&self, mut mu: [f64; 6], velocity: &[f64; 6]) -> [f64; 6] {
+        for (pair, w) in self.pairs.iter().zip(&self.lag_zero_weights) {
+            mu[pair.influenced] -= w * velocity[pair.radiating];
+        }
+        mu
+    }
+
+    /// The memory force μ = −Σ_j ∫₀^T k_ij(τ) ν_j(t − τ) dτ (N, N·m, body frame at the CG)
+    /// at t_n, the time of the last push, with the τ = 0 sample taken from
+    /// `current_velocity` (m/s, rad/s) and the lags from the history.
+    #[must_use]
+    pub fn force(&self, current_velocity: &[f64; 6]) -> [f64; 6] {
+        self.with_lag_zero(self.history_now, current_velocity)
+    }
+
+    /// The memory force at t_n + c Δt, c = `step_fraction` in [0, 1] (clamped), with the
+    /// τ = 0 sample from `current_velocity` and the lag part (1 − c) H_n + c H_{n+1}
+    /// (see the module docs). At c = 0 this is [`LagForce::force`].
+    #[must_use]
+    pub fn force_within_step(&self, step_fraction: f64, current_velocity: &[f64; 6]) -> [f64; 6] {
+        let c = step_fraction.clamp(0.0, 1.0);
+        let lags: [f64; 6] =
+            std::array::from_fn(|i| (1.0 - c) * self.history_now[i] + c * self.history_next[i]);
+        self.with_lag_zero(lags, current_velocity)
+    }
+
+    /// The memory force at t_n from the history alone (τ = 0 sample: the last push).
+    #[must_use]
+    pub fn frozen_force(&self) -> [f64; 6] {
+        self.force(&self.latest)
+    }
+
+    /// The lag part H_n of the memory force at t_n (without the τ = 0 term), N, N·m.
+    #[must_use]
+    pub fn history_force(&self) -> [f64; 6] {
+        self.history_now
+    }
+
+    /// The memory force in the RK4 stage at t_n + c Δt (c = `step_fraction`: 0, ½, ½, 1)
+    /// with velocity `stage_velocity` (m/s, rad/s), under the chosen treatment of the
+    /// stages.
+    #[must_use]
+    pub fn stage_force(
+        &self,
+        stages: MemoryStages,
+        step_fraction: f64,
+        stage_velocity: &[f64; 6],
+    ) -> [f64; 6] {
+        match stages {
+            MemoryStages::Frozen => self.frozen_force(),
+            MemoryStages::StageVelocity => self.force(stage_velocity),
+            MemoryStages::Interpolated => self.force_within_step(step_fraction, stage_velocity),
+        }
+    }
+}
+
 /// The radiation memory of one run: resampled kernels (read-only) and the velocity
 /// history (owned by the run).
 #[derive(Clone, Debug, PartialEq)]
@@ -169,23 +281,15 @@ pub struct RadiationMemory {
     dt_s: f64,
     /// Number of lags N (lags 1 … N are in the history).
     n_lags: usize,
-    /// The kept (i, j) pairs.
-    pairs: Vec<KernelPair>,
-    /// Per pair, ½ Δt k_ij(0): the weight of the τ = 0 term, kg/s (or its rotational
-    /// equivalents).
-    lag_zero_weights: Vec<f64>,
+    /// The kept pairs, ½ Δt k_ij(0) per pair (the weight of the τ = 0 term) and the lag
+    /// parts H_n = −Σ_j Σ_{m=1}^{N} Δt w_m k_ij(τ_m) ν_j(t_{n−m}) and H_{n+1}.
+    lags: LagForce,
     /// Per pair p, at `p N + q`: Δt w_m k_ij(τ_m) for m = N − q (oldest lag first).
     lag_weights: Vec<f64>,
     /// Per DOF j, at `2 N j + s`: the doubled ring of ν_j(t_n) … ν_j(t_{n−N+1}).
     history: Vec<f64>,
     /// Next slot to write in each DOF's ring, 0 … N − 1.
     head: usize,
-    /// ν(t_n): the last pushed velocity (the τ = 0 sample of the frozen force).
-    latest: [f64; 6],
-    /// H_n = −Σ_j Σ_{m=1}^{N} Δt w_m k_ij(τ_m) ν_j(t_{n−m}), N or N·m.
-    history_now: [f64; 6],
-    /// H_{n+1} = −Σ_j Σ_{m=1}^{N} Δt w_m k_ij(τ_m) ν_j(t_{n+1−m}), N or N·m.
-    history_next: [f64; 6],
 }
 
 /// Kernel of `kernels` entry (i, j) at t = `t_s` by linear interpolation between its
@@ -303,14 +407,10 @@ impl RadiationMemory {
         Ok(RadiationMemory {
             dt_s,
             n_lags,
-            pairs,
-            lag_zero_weights,
+            lags: LagForce::new(pairs, lag_zero_weights),
             lag_weights,
             history: vec![0.0; 12 * n_lags],
             head: 0,
-            latest: [0.0; 6],
-            history_now: [0.0; 6],
-            history_next: [0.0; 6],
         })
     }
 
@@ -335,16 +435,14 @@ impl RadiationMemory {
     /// The kept kernel entries, in row-major order.
     #[must_use]
     pub fn pairs(&self) -> &[KernelPair] {
-        &self.pairs
+        self.lags.pairs()
     }
 
     /// Forget the history: the ship at rest before the next push (a new run).
     pub fn reset(&mut self) {
         self.history.iter_mut().for_each(|v| *v = 0.0);
         self.head = 0;
-        self.latest = [0.0; 6];
-        self.history_now = [0.0; 6];
-        self.history_next = [0.0; 6];
+        self.lags.reset();
     }
 
     /// Record the perturbation velocity ν(t_n) (m/s, rad/s, body frame) of the step just
@@ -358,73 +456,66 @@ impl RadiationMemory {
             ring[self.head + n] = v;
         }
         self.head = (self.head + 1) % n;
-        self.latest = *velocity;
-        self.history_now = self.history_next;
-        self.history_next = [0.0; 6];
+        let mut next = [0.0; 6];
         // Window oldest first: ν(t_{n−N+1}) … ν(t_n), lags N … 1 as seen from t_{n+1}.
-        for (p, pair) in self.pairs.iter().enumerate() {
+        for (p, pair) in self.lags.pairs().iter().enumerate() {
             let start = 2 * n * pair.radiating + self.head;
             let window = &self.history[start..start + n];
             let weights = &self.lag_weights[p * n..(p + 1) * n];
-            self.history_next[pair.influenced] -= dot(weights, window);
+            next[pair.influenced] -= dot(weights, window);
         }
+        self.lags.advance(velocity, next);
     }
+}
 
-    /// Add the τ = 0 term −½ Δt k_ij(0) ν_j to a lag part.
-    fn with_lag_zero(&self, mut mu: [f64; 6], velocity: &[f64; 6]) -> [f64; 6] {
-        for (pair, w) in self.pairs.iter().zip(&self.lag_zero_weights) {
-            mu[pair.influenced] -= w * velocity[pair.radiating];
-        }
-        mu
-    }
+/// The memory force of a memory model, from its [`LagForce`]: the same for the
+/// convolution ([`RadiationMemory`]) and the state-space approximation
+/// ([`StateSpaceMemory`](crate::forces::radiation_state_space::StateSpaceMemory)).
+pub trait MemoryForce {
+    /// The lag parts and current-velocity weights of the model.
+    fn lags(&self) -> &LagForce;
 
-    /// The memory force μ = −Σ_j ∫₀^T k_ij(τ) ν_j(t − τ) dτ (N, N·m, body frame at the CG)
-    /// at t_n, the time of the last push, with the τ = 0 sample taken from
-    /// `current_velocity` (m/s, rad/s) and the lags 1 … N from the history.
+    /// [`LagForce::force`]: μ at t_n with the τ = 0 sample from `current_velocity`.
     #[must_use]
-    pub fn force(&self, current_velocity: &[f64; 6]) -> [f64; 6] {
-        self.with_lag_zero(self.history_now, current_velocity)
+    fn force(&self, current_velocity: &[f64; 6]) -> [f64; 6] {
+        self.lags().force(current_velocity)
     }
 
-    /// The memory force at t_n + c Δt, c = `step_fraction` in [0, 1] (clamped), with the
-    /// τ = 0 sample from `current_velocity` and the lag part (1 − c) H_n + c H_{n+1}
-    /// (see the module docs). At c = 0 this is [`RadiationMemory::force`].
+    /// [`LagForce::force_within_step`]: μ at t_n + c Δt.
     #[must_use]
-    pub fn force_within_step(&self, step_fraction: f64, current_velocity: &[f64; 6]) -> [f64; 6] {
-        let c = step_fraction.clamp(0.0, 1.0);
-        let lags: [f64; 6] =
-            std::array::from_fn(|i| (1.0 - c) * self.history_now[i] + c * self.history_next[i]);
-        self.with_lag_zero(lags, current_velocity)
+    fn force_within_step(&self, step_fraction: f64, current_velocity: &[f64; 6]) -> [f64; 6] {
+        self.lags()
+            .force_within_step(step_fraction, current_velocity)
     }
 
-    /// The memory force at t_n from the history alone (τ = 0 sample: the last push).
+    /// [`LagForce::frozen_force`]: μ at t_n from the history alone.
     #[must_use]
-    pub fn frozen_force(&self) -> [f64; 6] {
-        self.force(&self.latest)
+    fn frozen_force(&self) -> [f64; 6] {
+        self.lags().frozen_force()
     }
 
-    /// The lag part H_n of the memory force at t_n (lags 1 … N, without the τ = 0
-    /// term), N, N·m.
+    /// [`LagForce::history_force`]: the lag part H_n, N, N·m.
     #[must_use]
-    pub fn history_force(&self) -> [f64; 6] {
-        self.history_now
+    fn history_force(&self) -> [f64; 6] {
+        self.lags().history_force()
     }
 
-    /// The memory force in the RK4 stage at t_n + c Δt (c = `step_fraction`: 0, ½, ½, 1)
-    /// with velocity `stage_velocity` (m/s, rad/s), under the chosen treatment of the
-    /// stages.
+    /// [`LagForce::stage_force`]: μ in an RK4 stage under the treatment `stages`.
     #[must_use]
-    pub fn stage_force(
+    fn stage_force(
         &self,
         stages: MemoryStages,
         step_fraction: f64,
         stage_velocity: &[f64; 6],
     ) -> [f64; 6] {
-        match stages {
-            MemoryStages::Frozen => self.frozen_force(),
-            MemoryStages::StageVelocity => self.force(stage_velocity),
-            MemoryStages::Interpolated => self.force_within_step(step_fraction, stage_velocity),
-        }
+        self.lags()
+            .stage_force(stages, step_fraction, stage_velocity)
+    }
+}
+
+impl MemoryForce for RadiationMemory {
+    fn lags(&self) -> &LagForce {
+        &self.lags
     }
 }
 

@@ -85,8 +85,8 @@
 //! with the constant per-pair weight w0 = Re Σ_r c_r β_r in place of the convolution's
 //! ½ Δt k(0) (w0 = ½ Δt k(0) + Δt²/6 k′(0) + O(Δt³)). H is the lag part
 //! ([`history_force`](StateSpaceMemory::history_force)), and the stage treatments of
-//! [`MemoryStages`] apply unchanged: (1 − c) H_n + c H_{n+1} − w0 ν_stage for
-//! [`MemoryStages::Interpolated`]. The history starts at rest (x = 0 before the first
+//! [`MemoryStages`](crate::forces::radiation::MemoryStages) apply unchanged: (1 − c) H_n + c H_{n+1} − w0 ν_stage for
+//! [`MemoryStages::Interpolated`](crate::forces::radiation::MemoryStages::Interpolated). The history starts at rest (x = 0 before the first
 //! push, so x_0 = β ν_0, the linear rise from rest at t_{−1} that the trapezoid
 //! convolution also assumes).
 //!
@@ -97,7 +97,7 @@
 //! [`StateSpaceMemory::new`]; nothing is allocated afterwards.
 //!
 //! ```
-//! # use rollrisk::forces::radiation::MemoryStages;
+//! # use rollrisk::forces::radiation::{MemoryForce, MemoryStages};
 //! # use rollrisk::forces::radiation_state_space::{StateSpaceMemory, DEFAULT_TOLERANCE};
 //! # use rollrisk::hydro::retardation::RetardationKernels;
 //! # use nalgebra::Matrix6;
@@ -135,7 +135,7 @@ use nalgebra::{Cholesky, DMatrix, DVector, Schur, SymmetricEigen};
 use rustfft::num_complex::Complex64;
 
 use crate::error::HydroError;
-use crate::forces::radiation::{KernelPair, MemoryStages, RadiationMemory};
+use crate::forces::radiation::{KernelPair, LagForce, MemoryForce, RadiationMemory};
 use crate::hydro::retardation::RetardationKernels;
 
 /// Default fit tolerance: the max error of each fitted kernel over its samples, as a
@@ -429,8 +429,10 @@ pub struct StateSpaceMemory {
     dt_s: f64,
     /// The interval T the kernels were fitted on, s.
     memory_s: f64,
-    /// The kept (i, j) pairs, as in [`RadiationMemory`].
-    pairs: Vec<KernelPair>,
+    /// The kept (i, j) pairs as in [`RadiationMemory`], w0 per pair (the weight of the
+    /// current velocity, the analog of the convolution's ½ Δt k(0)) and the lag parts
+    /// H_n, H_{n+1}.
+    lags: LagForce,
     /// The fit of each pair.
     fits: Vec<PairFit>,
     /// States of pair p at `offsets[p] .. offsets[p + 1]`.
@@ -445,17 +447,8 @@ pub struct StateSpaceMemory {
     lag_gain: Vec<Complex64>,
     /// c_r β_r per state (weight of ν_{n+1}), unit of k times s.
     now_gain: Vec<Complex64>,
-    /// Per pair, w0 = Re Σ_r c_r β_r: the weight of the current velocity, kg/s (or its
-    /// rotational equivalents); the analog of the convolution's ½ Δt k(0).
-    lag_zero_weights: Vec<f64>,
     /// Per state, c_r p_r: the lag part of the scaled state at the next time t_{n+1}.
     lag_states: Vec<Complex64>,
-    /// ν(t_n): the last pushed velocity.
-    latest: [f64; 6],
-    /// H_n, N or N·m.
-    history_now: [f64; 6],
-    /// H_{n+1}, N or N·m.
-    history_next: [f64; 6],
 }
 
 impl StateSpaceMemory {
@@ -558,7 +551,7 @@ impl StateSpaceMemory {
         Ok(StateSpaceMemory {
             dt_s,
             memory_s: kernels.memory_s(),
-            pairs,
+            lags: LagForce::new(pairs, lag_zero_weights),
             fits,
             offsets,
             poles,
@@ -566,11 +559,7 @@ impl StateSpaceMemory {
             decay,
             lag_gain,
             now_gain,
-            lag_zero_weights,
             lag_states: vec![Complex64::new(0.0, 0.0); n_states],
-            latest: [0.0; 6],
-            history_now: [0.0; 6],
-            history_next: [0.0; 6],
         })
     }
 
@@ -590,7 +579,7 @@ impl StateSpaceMemory {
     /// The kept kernel entries, in row-major order (the same as [`RadiationMemory`]'s).
     #[must_use]
     pub fn pairs(&self) -> &[KernelPair] {
-        &self.pairs
+        self.lags.pairs()
     }
 
     /// Total number of complex states over all pairs (the cost of a push).
@@ -631,9 +620,7 @@ impl StateSpaceMemory {
         self.lag_states
             .iter_mut()
             .for_each(|s| *s = Complex64::new(0.0, 0.0));
-        self.latest = [0.0; 6];
-        self.history_now = [0.0; 6];
-        self.history_next = [0.0; 6];
+        self.lags.reset();
     }
 
     /// Record the perturbation velocity ν(t_n) (m/s, rad/s, body frame) of the step just
@@ -641,10 +628,8 @@ impl StateSpaceMemory {
     /// the next step. Costs one complex multiply-add per state, whatever the memory
     /// length; allocates nothing.
     pub fn push(&mut self, velocity: &[f64; 6]) {
-        self.latest = *velocity;
-        self.history_now = self.history_next;
-        self.history_next = [0.0; 6];
-        for (p, pair) in self.pairs.iter().enumerate() {
+        let mut next = [0.0; 6];
+        for (p, pair) in self.lags.pairs().iter().enumerate() {
             let v = velocity[pair.radiating];
             let range = self.offsets[p]..self.offsets[p + 1];
             let mut lag = 0.0;
@@ -659,72 +644,22 @@ impl StateSpaceMemory {
                 *state = decay * completed + lag_gain * v;
                 lag += state.re;
             }
-            self.history_next[pair.influenced] -= lag;
+            next[pair.influenced] -= lag;
         }
+        self.lags.advance(velocity, next);
     }
+}
 
-    /// Add the current-velocity term −w0 ν_j to a lag part.
-    fn with_lag_zero(&self, mut mu: [f64; 6], velocity: &[f64; 6]) -> [f64; 6] {
-        for (pair, w) in self.pairs.iter().zip(&self.lag_zero_weights) {
-            mu[pair.influenced] -= w * velocity[pair.radiating];
-        }
-        mu
-    }
-
-    /// The memory force μ (N, N·m, body frame at the CG) at t_n, the time of the last
-    /// push, with the current-velocity term from `current_velocity` (m/s, rad/s) and the
-    /// lag part from the states.
-    #[must_use]
-    pub fn force(&self, current_velocity: &[f64; 6]) -> [f64; 6] {
-        self.with_lag_zero(self.history_now, current_velocity)
-    }
-
-    /// The memory force at t_n + c Δt, c = `step_fraction` in [0, 1] (clamped), with the
-    /// current-velocity term from `current_velocity` and the lag part
-    /// (1 − c) H_n + c H_{n+1}. At c = 0 this is [`StateSpaceMemory::force`]; at c = 1
-    /// with ν(t_{n+1}) it is the exact μ(t_{n+1}) of the state-space model.
-    #[must_use]
-    pub fn force_within_step(&self, step_fraction: f64, current_velocity: &[f64; 6]) -> [f64; 6] {
-        let c = step_fraction.clamp(0.0, 1.0);
-        let lags: [f64; 6] =
-            std::array::from_fn(|i| (1.0 - c) * self.history_now[i] + c * self.history_next[i]);
-        self.with_lag_zero(lags, current_velocity)
-    }
-
-    /// The memory force at t_n from the history alone (current velocity: the last push).
-    #[must_use]
-    pub fn frozen_force(&self) -> [f64; 6] {
-        self.force(&self.latest)
-    }
-
-    /// The lag part H_n of the memory force at t_n (without the current-velocity term),
-    /// N, N·m.
-    #[must_use]
-    pub fn history_force(&self) -> [f64; 6] {
-        self.history_now
-    }
-
-    /// The memory force in the RK4 stage at t_n + c Δt (c = `step_fraction`: 0, ½, ½, 1)
-    /// with velocity `stage_velocity` (m/s, rad/s), under the chosen treatment of the
-    /// stages (as [`RadiationMemory::stage_force`]).
-    #[must_use]
-    pub fn stage_force(
-        &self,
-        stages: MemoryStages,
-        step_fraction: f64,
-        stage_velocity: &[f64; 6],
-    ) -> [f64; 6] {
-        match stages {
-            MemoryStages::Frozen => self.frozen_force(),
-            MemoryStages::StageVelocity => self.force(stage_velocity),
-            MemoryStages::Interpolated => self.force_within_step(step_fraction, stage_velocity),
-        }
+impl MemoryForce for StateSpaceMemory {
+    fn lags(&self) -> &LagForce {
+        &self.lags
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::forces::radiation::MemoryStages;
     use crate::hydro::coefficients::RadiationCoefficients;
     use crate::hydro::retardation::KernelOptions;
     use nalgebra::Matrix6;

@@ -53,7 +53,7 @@ use super::diffraction::{DiffractionError, DiffractionForce};
 use super::froude_krylov::panel::{PanelFroudeKrylov, PanelOptions};
 use super::froude_krylov::sectional::{SectionalFroudeKrylov, SectionalWaves};
 use super::froude_krylov::{PreparedWaves, WaveForce, WettedHull};
-use super::radiation::{MemoryModel, MemoryStages, RadiationMemory};
+use super::radiation::{LagForce, MemoryForce, MemoryModel, MemoryStages, RadiationMemory};
 use super::radiation_state_space::{DEFAULT_TOLERANCE, StateSpaceMemory};
 
 /// Error bound of the state-space fit of each kernel entry in the simulation: the
@@ -154,14 +154,16 @@ enum Memory {
     StateSpace(StateSpaceMemory),
 }
 
-impl Memory {
-    fn stage_force(&self, stages: MemoryStages, fraction: f64, velocity: &[f64; 6]) -> [f64; 6] {
+impl MemoryForce for Memory {
+    fn lags(&self) -> &LagForce {
         match self {
-            Self::Convolution(m) => m.stage_force(stages, fraction, velocity),
-            Self::StateSpace(m) => m.stage_force(stages, fraction, velocity),
+            Self::Convolution(m) => m.lags(),
+            Self::StateSpace(m) => m.lags(),
         }
     }
+}
 
+impl Memory {
     fn push(&mut self, velocity: &[f64; 6]) {
         match self {
             Self::Convolution(m) => m.push(velocity),
