@@ -17,7 +17,7 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use rollrisk::commands::simulate::{execute, prepare};
 use rollrisk::forces::seaway::FroudeKrylovModel;
 use rollrisk::forces::{Actuators, ForceModel};
-use rollrisk::trig::{Arith, Fused, Plain, Simd};
+use rollrisk::trig::{Arith, Plain, Simd};
 
 fn repo(path: &str) -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
@@ -66,6 +66,11 @@ fn phasor_floor_polynomial<A: Arith>(
     sum
 }
 
+/// The floor on AVX2 + FMA: four components per register, the engine's four-lane
+/// sin/cos ([`rollrisk::trig::avx2::sin_cos4`]), the phase by two multiply-adds and the
+/// sum by two, in two independent accumulators (the compiler does not vectorise the
+/// scalar polynomial's quadrant selection, so [`phasor_floor_polynomial`] is not a
+/// vector floor on this path).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn phasor_floor_avx2_fma(
@@ -76,7 +81,40 @@ fn phasor_floor_avx2_fma(
     xi: &[f64],
     t: f64,
 ) -> f64 {
-    phasor_floor_polynomial::<Fused>(omega, k, a, eps, xi, t)
+    use std::arch::x86_64::{
+        _mm256_add_pd, _mm256_fmadd_pd, _mm256_loadu_pd, _mm256_set1_pd, _mm256_setzero_pd,
+        _mm256_storeu_pd,
+    };
+    // Lane blocks of 4 (the remainder, 2 of 150 components, dropped: a floor).
+    let blocks = omega.len() / 4;
+    let time = _mm256_set1_pd(t);
+    let small = _mm256_set1_pd(1e-3);
+    let mut total = 0.0;
+    for &x in xi {
+        let minus_x = _mm256_set1_pd(-x);
+        let mut acc = [_mm256_setzero_pd(); 2];
+        for b in 0..blocks {
+            let at = 4 * b;
+            // SAFETY: at + 4 ≤ 4 · blocks ≤ len of each slice (equal lengths).
+            let (w, kk, aa, e) = unsafe {
+                (
+                    _mm256_loadu_pd(omega.as_ptr().add(at)),
+                    _mm256_loadu_pd(k.as_ptr().add(at)),
+                    _mm256_loadu_pd(a.as_ptr().add(at)),
+                    _mm256_loadu_pd(eps.as_ptr().add(at)),
+                )
+            };
+            let theta = _mm256_fmadd_pd(w, time, _mm256_fmadd_pd(kk, minus_x, e));
+            let (sin, cos) = rollrisk::trig::avx2::sin_cos4(theta);
+            let lane = b % 2;
+            acc[lane] = _mm256_fmadd_pd(aa, cos, _mm256_fmadd_pd(small, sin, acc[lane]));
+        }
+        let mut lanes = [0.0; 4];
+        // SAFETY: `lanes` holds four f64.
+        unsafe { _mm256_storeu_pd(lanes.as_mut_ptr(), _mm256_add_pd(acc[0], acc[1])) };
+        total += lanes.iter().sum::<f64>();
+    }
+    total
 }
 
 /// The vectorised floor on the best instruction set of this CPU.
