@@ -5,7 +5,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use rollrisk::cli::{Cli, Command};
-use rollrisk::commands::{CommandError, hydrostatics, kernels, run, simulate};
+use rollrisk::commands::{CommandError, hydrostatics, kernels, run, simulate, without_panic};
 use rollrisk::config::study::StudyConfig;
 
 /// Exit codes: 0 success, 1 runtime failure, 2 usage or config error.
@@ -74,7 +74,15 @@ fn run(cli: Cli) -> Exit {
             });
             let setup_s = setup_started.elapsed().as_secs_f64();
             let started = std::time::Instant::now();
-            let outcome = simulate::execute(&prepared);
+            let outcome = match without_panic(|| simulate::execute(&prepared)) {
+                Ok(outcome) => outcome,
+                Err(message) => {
+                    return report(&CommandError::Runtime(format!(
+                        "{}: the run stopped by an internal error: {message}",
+                        run.display()
+                    )));
+                }
+            };
             let cpu_s = started.elapsed().as_secs_f64();
             if let Err(e) = simulate::write_outputs(&prepared, &outcome, &out) {
                 return report(&e);

@@ -22,3 +22,35 @@ pub enum CommandError {
     #[error("{0}")]
     Interrupted(String),
 }
+
+/// `f()`, or the message of the panic that stopped it (the panic hook has printed it
+/// too): how a run the engine cannot finish becomes a recorded outcome or an error
+/// instead of an abort. A panic is deterministic in the run's inputs, so a study stays
+/// bit-identical whatever the threads.
+pub fn without_panic<T>(f: impl FnOnce() -> T) -> Result<T, String> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).map_err(|payload| {
+        payload
+            .downcast_ref::<&str>()
+            .map(|m| (*m).to_owned())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "a panic without a message".to_owned())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inv_a_panicking_run_is_caught_with_its_message() {
+        assert_eq!(without_panic(|| 7), Ok(7));
+        let index = std::hint::black_box(9usize);
+        let table = [1.0, 2.0];
+        let caught = without_panic(|| table.get(index).copied().expect("index past the table"));
+        assert_eq!(caught, Err("index past the table".to_owned()));
+        let formatted = without_panic(|| -> f64 {
+            std::panic::resume_unwind(Box::new(format!("run {index} failed")))
+        });
+        assert_eq!(formatted, Err("run 9 failed".to_owned()));
+    }
+}

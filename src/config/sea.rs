@@ -29,7 +29,7 @@ use super::check::Checker;
 use crate::error::{ConfigError, WaveError};
 use crate::units::G_M_S2;
 use crate::waves::realisation::{
-    DEFAULT_COMPONENTS, MAX_COMPONENTS, RealisationOptions, WaveComponents,
+    DEFAULT_COMPONENTS, MAX_COMPONENTS, MAX_STEEPNESS, RealisationOptions, WaveComponents,
 };
 use crate::waves::spectrum::{DEFAULT_GAMMA, MAX_GAMMA, Spectrum, SpectrumParameters};
 
@@ -327,6 +327,20 @@ impl RawWaves {
                     MAX_PERIOD_S,
                     "s",
                 )?;
+                // The regular wave's breaking limit applied to the significant height
+                // and the mean period's deep-water wavelength λ₁ = g T₁²/2π (standard
+                // gravity): generous for a sea state (observed seas stay below about
+                // half of it), it refuses the absurd ones, whose runs could only diverge.
+                let max_hs_m = MAX_STEEPNESS * G_M_S2 * t1_s * t1_s / std::f64::consts::TAU;
+                if hs_m > max_hs_m {
+                    return Err(c.error(
+                        &key("hs_m"),
+                        hs_m,
+                        &format!(
+                            "in (0, {max_hs_m:.3}] m (steepness Hs/λ₁ ≤ {MAX_STEEPNESS} at T1 = {t1_s} s, λ₁ = g T1²/2π)"
+                        ),
+                    ));
+                }
                 if kind == "jonswap" {
                     let gamma = c.in_closed(
                         &key("gamma"),
@@ -643,6 +657,18 @@ mod tests {
             error(&j("hs_m = 2\n")),
             "run.toml: key `waves.t1_s` = missing: must be given for spectrum = \"jonswap\""
         );
+        // The bound 0.142 g T1²/2π with g = 9.81 m/s²: at T1 = 0.01 s 0.142 × 1.561e-4 m
+        // = 2.2e-5 m; at 4.6 s 0.142 × 33.037 m = 4.691 m (Hs 4.8 m needs T1 ≥ 4.653 s).
+        assert_eq!(
+            error(&j("hs_m = 4.8\nt1_s = 0.01\n")),
+            "run.toml: key `waves.hs_m` = 4.8: must be in (0, 0.000] m (steepness Hs/λ₁ ≤ 0.142 at T1 = 0.01 s, λ₁ = g T1²/2π)"
+        );
+        assert_eq!(
+            error(&j("hs_m = 4.8\nt1_s = 4.6\n")),
+            "run.toml: key `waves.hs_m` = 4.8: must be in (0, 4.691] m (steepness Hs/λ₁ ≤ 0.142 at T1 = 4.6 s, λ₁ = g T1²/2π)"
+        );
+        // The seed paper's sea (Hs 4.8 m, T1 5.9 s) is well inside the limit.
+        assert!(check(&j("hs_m = 4.8\nt1_s = 5.9\n")).is_ok());
         assert_eq!(
             error(&j("hs_m = 2\nt1_s = 6\nheight_m = 3\n")),
             "run.toml: key `waves.height_m` = 3: must be absent for spectrum = \"jonswap\" (it does not use this key)"

@@ -23,7 +23,7 @@
 //! [sea]
 //! spectrum = "jonswap"         # or "pierson_moskowitz"
 //! t1_s = [5.9, 8.0]            # mean periods T1, each in (0, 30] s
-//! hs_m = [4.8]                 # significant heights, each in (0, 30] m
+//! hs_m = [4.8]                 # significant heights, each in (0, 30] m, ≤ 0.142 g T1²/2π
 //! gamma = 3.3                  # JONSWAP peak enhancement (default 3.3)
 //! components = 150             # wave components per run (default 150)
 //!

@@ -53,8 +53,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::CommandError;
 use super::simulate::{SpeedModel, execute};
+use super::{CommandError, without_panic};
 use crate::config::run::{Manoeuvre, RunConfig, SeawayConfig, Side};
 use crate::config::sea::SeaState;
 use crate::config::ship::ShipConfig;
@@ -487,7 +487,28 @@ fn one_run(
         sc.sea = run_sea(&sea.sea, heading_deg, seed);
     }
     let prepared = model.prepare_run(config)?;
-    let outcome = execute(&prepared);
+    let outcome = match without_panic(|| execute(&prepared)) {
+        Ok(outcome) => outcome,
+        Err(message) => {
+            // The last resort of "the batch goes on": a run the engine could not
+            // finish (an internal error, reached only through a state that has
+            // already left the physical range) is kept as diverged, and said.
+            eprintln!(
+                "rollrisk: warning: run at {} kn, heading {heading_deg}°, T1 {} s, Hs {} m, replicate {replicate} (seed {seed}) stopped by an internal error ({message}); recorded as diverged",
+                study.speeds_kn[cell.speed], sea.t1_s, sea.hs_m
+            );
+            return Ok(RunRow {
+                cell,
+                replicate,
+                seed,
+                roll: None,
+                capsize_time_s: f64::NAN,
+                diverged: true,
+                max_lat_acc_m_s2: f64::NAN,
+                cpu_s: started.elapsed().as_secs_f64(),
+            });
+        }
+    };
     let rec = &outcome.recording;
     let start = rec.t_s.partition_point(|&t| t < study.ramp_s - 1e-9);
     let roll: Vec<f64> = rec.eta[start..].iter().map(|e| e[3]).collect();
