@@ -54,7 +54,7 @@ pub struct SectionMoments {
 /// Green's-theorem terms of the second moments of one edge (p, q), c = y_p z_q − y_q z_p:
 /// (c (y_p² + y_p y_q + y_q²), c (y_p z_q + 2 y_p z_p + 2 y_q z_q + y_q z_p),
 /// c (z_p² + z_p z_q + z_q²)); the moments are their sums over 12, 24 and 12.
-#[inline]
+#[inline(always)]
 fn edge_second_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 3] {
     let cross = p[0] * q[1] - q[0] * p[1];
     [
@@ -69,7 +69,7 @@ fn edge_second_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 3] {
 /// likewise, ∫y²z dA = Σ c [z_p (3y_p² + 2y_p y_q + y_q²) + z_q (y_p² + 2y_p y_q +
 /// 3y_q²)]/60 and ∫yz² dA symmetrically (the exact integrals over the triangle of the
 /// origin and the edge).
-#[inline]
+#[inline(always)]
 fn edge_third_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 4] {
     let cross = p[0] * q[1] - q[0] * p[1];
     let ([yp, zp], [yq, zq]) = (p, q);
@@ -90,7 +90,7 @@ fn edge_third_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 4] {
 const MOMENT_TERMS: usize = 10;
 
 /// All Green's-theorem terms of one edge.
-#[inline]
+#[inline(always)]
 fn edge_all_terms(p: [f64; 2], q: [f64; 2]) -> [f64; MOMENT_TERMS] {
     let (a, b, c) = (
         edge_terms(p, q),
@@ -116,7 +116,7 @@ impl MomentAccumulator {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn edge(&mut self, p: [f64; 2], q: [f64; 2]) {
         let t = edge_all_terms(p, q);
         for (sum, term) in self.terms.iter_mut().zip(t) {
@@ -124,7 +124,7 @@ impl MomentAccumulator {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn push(&mut self, p: [f64; 2]) {
         match self.first {
             None => self.first = Some(p),
@@ -135,7 +135,7 @@ impl MomentAccumulator {
 
     /// Add the precomputed terms of a path of edges from the current last vertex to
     /// `end` (which becomes the last vertex).
-    #[inline]
+    #[inline(always)]
     fn add_path(&mut self, terms: &[f64; MOMENT_TERMS], end: [f64; 2]) {
         for (sum, term) in self.terms.iter_mut().zip(terms) {
             *sum += term;
@@ -262,7 +262,7 @@ const CHUNK_EDGES: usize = 8;
 
 /// Green's-theorem terms of one edge (p, q): (c, (y_p + y_q) c, (z_p + z_q) c),
 /// c = y_p z_q − y_q z_p.
-#[inline]
+#[inline(always)]
 fn edge_terms(p: [f64; 2], q: [f64; 2]) -> [f64; 3] {
     let cross = p[0] * q[1] - q[0] * p[1];
     [cross, (p[0] + q[0]) * cross, (p[1] + q[1]) * cross]
@@ -283,14 +283,14 @@ struct Chunk {
 
 impl Chunk {
     /// Where the chunk's bounding box lies relative to the half-plane.
-    #[inline]
+    #[inline(always)]
     fn side_of(&self, h: HalfPlane) -> BoxSide {
         box_side(self.y_range, self.z_range, h)
     }
 }
 
 /// Where the box `y_range` × `z_range` lies relative to the half-plane `h`.
-#[inline]
+#[inline(always)]
 fn box_side(y_range: [f64; 2], z_range: [f64; 2], h: HalfPlane) -> BoxSide {
     // Extremes of a linear function over the box are at its corners.
     let (ay0, ay1) = (h.a * y_range[0], h.a * y_range[1]);
@@ -336,10 +336,17 @@ impl HalfPlane {
         Self::new(-self.a, -self.b, -self.c)
     }
 
-    #[inline]
+    #[inline(always)]
     fn value(&self, p: [f64; 2]) -> f64 {
         self.a * p[0] + self.b * p[1] + self.c
     }
+}
+
+/// Where a clip stage sends the vertices it passes on (with their tags): the next stage
+/// or the sums. A trait rather than a closure so that both stages and the sums compile
+/// into one loop body.
+trait Sink {
+    fn take(&mut self, p: [f64; 2], tag: bool);
 }
 
 /// One Sutherland–Hodgman stage against a half-plane, fed one vertex at a time. The
@@ -367,30 +374,30 @@ impl ClipStage {
         }
     }
 
-    /// Feed `p` (with its tag); `emit` receives the vertices of the clipped cycle.
-    #[inline]
-    fn push(&mut self, p: [f64; 2], tag: bool, mut emit: impl FnMut([f64; 2], bool)) {
+    /// Feed `p` (with its tag); `sink` receives the vertices of the clipped cycle.
+    #[inline(always)]
+    fn push(&mut self, p: [f64; 2], tag: bool, sink: &mut impl Sink) {
         let v = self.line.value(p);
         match self.prev {
             None => self.first = Some((p, v, tag)),
             Some((q, w, q_tag)) => {
                 if (w >= 0.0) != (v >= 0.0) {
-                    emit(crossing(q, w, p, v), self.tags_crossings || (q_tag && tag));
+                    sink.take(crossing(q, w, p, v), self.tags_crossings || (q_tag && tag));
                 }
             }
         }
         if v >= 0.0 {
-            emit(p, tag);
+            sink.take(p, tag);
         }
         self.prev = Some((p, v, tag));
     }
 
     /// Close the cycle: the crossing of the edge last → first, if any.
-    fn finish(&mut self, mut emit: impl FnMut([f64; 2], bool)) {
+    fn finish(&mut self, sink: &mut impl Sink) {
         if let (Some((q, w, q_tag)), Some((p, v, p_tag))) = (self.prev, self.first)
             && (w >= 0.0) != (v >= 0.0)
         {
-            emit(
+            sink.take(
                 crossing(q, w, p, v),
                 self.tags_crossings || (q_tag && p_tag),
             );
@@ -399,14 +406,14 @@ impl ClipStage {
 
     /// Pretend the polygon vertices up to `p` were fed; valid when none of the skipped
     /// ones would have produced output or all of them were inside.
-    #[inline]
+    #[inline(always)]
     fn jump_to(&mut self, p: [f64; 2]) {
         self.prev = Some((p, self.line.value(p), false));
     }
 }
 
 /// The point of the edge q → p where the half-plane function (w at q, v at p) is zero.
-#[inline]
+#[inline(always)]
 fn crossing(q: [f64; 2], w: f64, p: [f64; 2], v: f64) -> [f64; 2] {
     let s = w / (w - v);
     [q[0] + s * (p[0] - q[0]), q[1] + s * (p[1] - q[1])]
@@ -417,60 +424,68 @@ fn crossing(q: [f64; 2], w: f64, p: [f64; 2], v: f64) -> [f64; 2] {
 /// counter-clockwise order of the clipped polygon.
 struct TwoLineClip<F: FnMut([f64; 2], [f64; 2])> {
     first: ClipStage,
-    second: ClipStage,
+    rest: SecondStage<F>,
+}
+
+/// The second clip stage and the sums it feeds.
+struct SecondStage<F: FnMut([f64; 2], [f64; 2])> {
+    stage: ClipStage,
+    sums: Sums<F>,
+}
+
+/// The Green's-theorem sums of the clipped cycle and its cut edges.
+struct Sums<F: FnMut([f64; 2], [f64; 2])> {
     acc: MomentAccumulator,
     last_tag: bool,
     first_tag: bool,
     on_first_line: F,
 }
 
+impl<F: FnMut([f64; 2], [f64; 2])> Sink for Sums<F> {
+    #[inline(always)]
+    fn take(&mut self, p: [f64; 2], tag: bool) {
+        emit_tagged(
+            &mut self.acc,
+            &mut self.last_tag,
+            &mut self.first_tag,
+            &mut self.on_first_line,
+            p,
+            tag,
+        );
+    }
+}
+
+impl<F: FnMut([f64; 2], [f64; 2])> Sink for SecondStage<F> {
+    #[inline(always)]
+    fn take(&mut self, p: [f64; 2], tag: bool) {
+        self.stage.push(p, tag, &mut self.sums);
+    }
+}
+
 impl<F: FnMut([f64; 2], [f64; 2])> TwoLineClip<F> {
-    #[inline]
+    #[inline(always)]
     fn push(&mut self, p: [f64; 2]) {
-        let Self {
-            first,
-            second,
-            acc,
-            last_tag,
-            first_tag,
-            on_first_line,
-        } = self;
-        first.push(p, false, |q, q_tag| {
-            second.push(q, q_tag, |r, r_tag| {
-                emit_tagged(acc, last_tag, first_tag, on_first_line, r, r_tag);
-            });
-        });
+        self.first.push(p, false, &mut self.rest);
     }
 
     fn finish(mut self) -> SectionMoments {
-        let Self {
-            first,
-            second,
-            acc,
-            last_tag,
-            first_tag,
-            on_first_line,
-        } = &mut self;
-        first.finish(|q, q_tag| {
-            second.push(q, q_tag, |r, r_tag| {
-                emit_tagged(acc, last_tag, first_tag, on_first_line, r, r_tag);
-            });
-        });
-        second.finish(|r, r_tag| emit_tagged(acc, last_tag, first_tag, on_first_line, r, r_tag));
-        if let Some(f) = acc.first
-            && *last_tag
-            && *first_tag
+        self.first.finish(&mut self.rest);
+        let SecondStage { stage, sums } = &mut self.rest;
+        stage.finish(sums);
+        if let Some(f) = sums.acc.first
+            && sums.last_tag
+            && sums.first_tag
         {
-            on_first_line(acc.last, f);
+            (sums.on_first_line)(sums.acc.last, f);
         }
-        let acc = std::mem::replace(&mut self.acc, MomentAccumulator::new());
+        let acc = std::mem::replace(&mut sums.acc, MomentAccumulator::new());
         acc.finish()
     }
 }
 
 /// Pass a vertex of the clipped cycle to the sums, and the edge that it closes to the
 /// cut callback when both its ends lie on the first line.
-#[inline]
+#[inline(always)]
 fn emit_tagged(
     acc: &mut MomentAccumulator,
     last_tag: &mut bool,
@@ -609,11 +624,15 @@ impl PreparedPolygon {
         }
         let mut clip = TwoLineClip {
             first: ClipStage::new(first, true),
-            second: ClipStage::new(second, false),
-            acc: MomentAccumulator::new(),
-            last_tag: false,
-            first_tag: false,
-            on_first_line: on_cut,
+            rest: SecondStage {
+                stage: ClipStage::new(second, false),
+                sums: Sums {
+                    acc: MomentAccumulator::new(),
+                    last_tag: false,
+                    first_tag: false,
+                    on_first_line: on_cut,
+                },
+            },
         };
         for chunk in &self.chunks {
             let (e0, e1) = (chunk.first_edge, chunk.end_edge);
@@ -630,13 +649,13 @@ impl PreparedPolygon {
                 (BoxSide::Outside, _) => clip.first.jump_to(last),
                 (_, BoxSide::Outside) => {
                     clip.first.jump_to(last);
-                    clip.second.jump_to(last);
+                    clip.rest.stage.jump_to(last);
                 }
                 _ => {
                     clip.first.jump_to(last);
-                    clip.second.jump_to(last);
-                    clip.acc.add_path(&chunk.inner_terms, last);
-                    clip.last_tag = false;
+                    clip.rest.stage.jump_to(last);
+                    clip.rest.sums.acc.add_path(&chunk.inner_terms, last);
+                    clip.rest.sums.last_tag = false;
                 }
             }
         }
