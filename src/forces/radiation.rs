@@ -527,29 +527,6 @@ mod tests {
     use nalgebra::Matrix6;
     use rustfft::num_complex::Complex64;
 
-    /// Kernels built directly from a function of (i, j, t) on a step `dt_s`.
-    fn synthetic_kernels(
-        dt_s: f64,
-        samples: usize,
-        k: impl Fn(usize, usize, f64) -> f64,
-    ) -> RetardationKernels {
-        let values = (0..36)
-            .map(|e| {
-                (0..samples)
-                    .map(|m| k(e / 6, e % 6, m as f64 * dt_s))
-                    .collect()
-            })
-            .collect();
-        RetardationKernels {
-            dt_s,
-            samples,
-            values,
-            added_mass_inf: Matrix6::zeros(),
-            added_mass_inf_from_data: true,
-            damping_inf: Matrix6::zeros(),
-        }
-    }
-
     /// A coupled set: decaying oscillations with entry-dependent rates, zero where
     /// (i + j) is odd (the symmetric/antisymmetric decoupling of a symmetric hull), plus
     /// one entry of pure noise far below its class.
@@ -798,7 +775,7 @@ mod tests {
 
     #[test]
     fn inv_zero_velocity_gives_zero_force() {
-        let kernels = synthetic_kernels(0.05, 201, coupled_kernel);
+        let kernels = RetardationKernels::from_fn(0.05, 201, coupled_kernel);
         let mut memory = RadiationMemory::new(&kernels, 0.05).unwrap();
         assert_eq!(memory.frozen_force(), [0.0; 6]);
         // A non-zero past, then N + 1 pushes of rest: the history is flushed exactly.
@@ -820,7 +797,7 @@ mod tests {
     #[test]
     fn inv_ring_buffer_equals_full_history_convolution() {
         let dt_s = 0.05;
-        let kernels = synthetic_kernels(dt_s, 161, coupled_kernel);
+        let kernels = RetardationKernels::from_fn(dt_s, 161, coupled_kernel);
         let mut memory = RadiationMemory::new(&kernels, dt_s).unwrap();
         let n_lags = memory.n_lags();
         assert_eq!(n_lags, 160);
@@ -883,7 +860,7 @@ mod tests {
 
     #[test]
     fn negligible_and_symmetric_entries_are_dropped() {
-        let kernels = synthetic_kernels(0.05, 101, coupled_kernel);
+        let kernels = RetardationKernels::from_fn(0.05, 101, coupled_kernel);
         let memory = RadiationMemory::new(&kernels, 0.05).unwrap();
         let kept: Vec<(usize, usize)> = memory
             .pairs()
@@ -903,7 +880,7 @@ mod tests {
     fn resampling_is_linear_between_kernel_samples() {
         let kernel_dt = 0.02;
         let linear = |_: usize, _: usize, t: f64| 1.0e4 * (1.0 - t / 8.0);
-        let kernels = synthetic_kernels(kernel_dt, 201, linear);
+        let kernels = RetardationKernels::from_fn(kernel_dt, 201, linear);
         for (dt_s, n_lags) in [(0.04, 100), (0.03, 133)] {
             let mut memory = RadiationMemory::new(&kernels, dt_s).unwrap();
             assert_eq!(memory.n_lags(), n_lags);
@@ -925,7 +902,7 @@ mod tests {
 
     #[test]
     fn rejects_bad_steps_and_malformed_kernels() {
-        let kernels = synthetic_kernels(0.05, 101, coupled_kernel);
+        let kernels = RetardationKernels::from_fn(0.05, 101, coupled_kernel);
         for dt in [0.0, -0.05, f64::NAN, f64::INFINITY, 5.01] {
             let e = RadiationMemory::new(&kernels, dt).unwrap_err();
             assert!(

@@ -665,29 +665,6 @@ mod tests {
     use nalgebra::Matrix6;
     use std::sync::Arc;
 
-    /// Kernels built directly from a function of (i, j, t) on a step `dt_s`.
-    fn synthetic_kernels(
-        dt_s: f64,
-        samples: usize,
-        k: impl Fn(usize, usize, f64) -> f64,
-    ) -> RetardationKernels {
-        let values = (0..36)
-            .map(|e| {
-                (0..samples)
-                    .map(|m| k(e / 6, e % 6, m as f64 * dt_s))
-                    .collect()
-            })
-            .collect();
-        RetardationKernels {
-            dt_s,
-            samples,
-            values,
-            added_mass_inf: Matrix6::zeros(),
-            added_mass_inf_from_data: true,
-            damping_inf: Matrix6::zeros(),
-        }
-    }
-
     /// One entry (i, j) with the kernel k(t) = A e^{−αt}(1 − αt): b(ω) = 2Aαω²/(α² + ω²)²
     /// and a(ω) − a∞ = −A(ω² − α²)/(α² + ω²)² (see hydro::retardation), a∞ = 0.
     #[derive(Clone, Copy)]
@@ -848,7 +825,7 @@ mod tests {
             (4, 2) => evaluate(&pitch_heave, t),
             _ => 0.0,
         };
-        let kernels = synthetic_kernels(0.05, 401, kernel);
+        let kernels = RetardationKernels::from_fn(0.05, 401, kernel);
         let dt_s = 0.04;
         let mut memory =
             StateSpaceMemory::with_zero_frequency(&kernels, dt_s, DEFAULT_TOLERANCE, false)
@@ -1223,7 +1200,8 @@ mod tests {
         let e = StateSpaceMemory::new(&short, 0.05, DEFAULT_TOLERANCE).unwrap_err();
         assert!(e.to_string().contains("got 35 entries"), "{e}");
         // Too few samples for any pencil of order 2.
-        let tiny = synthetic_kernels(0.05, 5, |i, j, t| if i == j { (-t).exp() } else { 0.0 });
+        let tiny =
+            RetardationKernels::from_fn(0.05, 5, |i, j, t| if i == j { (-t).exp() } else { 0.0 });
         let e = StateSpaceMemory::new(&tiny, 0.05, DEFAULT_TOLERANCE).unwrap_err();
         assert!(
             e.to_string().contains("entry (1, 1): no order up to"),

@@ -290,6 +290,33 @@ impl RetardationKernels {
 }
 
 #[cfg(test)]
+impl RetardationKernels {
+    /// Kernels built directly from a function k(i, j, t) sampled on a step `dt_s`, with
+    /// a∞ = 0 and b∞ = 0 (the memory models' tests).
+    pub(crate) fn from_fn(
+        dt_s: f64,
+        samples: usize,
+        k: impl Fn(usize, usize, f64) -> f64,
+    ) -> RetardationKernels {
+        let values = (0..36)
+            .map(|e| {
+                (0..samples)
+                    .map(|m| k(e / 6, e % 6, m as f64 * dt_s))
+                    .collect()
+            })
+            .collect();
+        RetardationKernels {
+            dt_s,
+            samples,
+            values,
+            added_mass_inf: Matrix6::zeros(),
+            added_mass_inf_from_data: true,
+            damping_inf: Matrix6::zeros(),
+        }
+    }
+}
+
+#[cfg(test)]
 mod tests {
     use super::*;
 
