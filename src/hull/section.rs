@@ -276,9 +276,6 @@ struct Chunk {
     y_range: [f64; 2],
     z_range: [f64; 2],
     terms: [f64; 3],
-    /// The moment terms of all edges but the last (the edges joining the chunk's own
-    /// vertices).
-    inner_terms: [f64; MOMENT_TERMS],
 }
 
 impl Chunk {
@@ -310,6 +307,28 @@ enum BoxSide {
     Inside,
     Outside,
     Crossed,
+}
+
+/// Where a vertex lies for the two-line clip: outside the first half-plane, inside it
+/// and outside the second, or inside both (the tests of [`ClipStage::push`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum VertexClass {
+    OutsideFirst,
+    OutsideSecond,
+    Inside,
+}
+
+impl VertexClass {
+    #[inline(always)]
+    fn of(p: [f64; 2], first: HalfPlane, second: HalfPlane) -> Self {
+        if first.value(p) < 0.0 {
+            Self::OutsideFirst
+        } else if second.value(p) < 0.0 {
+            Self::OutsideSecond
+        } else {
+            Self::Inside
+        }
+    }
 }
 
 /// The half-plane a·y + b·z + c ≥ 0 of a section's plane (y, z as the polygon's).
@@ -508,17 +527,26 @@ fn emit_tagged(
 
 /// A section polygon prepared for fast repeated clipping inside the time step.
 ///
-/// The edges are grouped in chunks with bounding boxes. Against a cut line, a chunk
-/// whose box lies wholly on the wet side adds its precomputed Green's terms, a chunk
-/// wholly dry adds nothing, and only the chunks that the line crosses are walked edge
-/// by edge (the Sutherland–Hodgman rule of [`clip_integrals`], with the cut-line
-/// edges joining each exit crossing to the next entry). The result equals
-/// [`clip_integrals`] up to the order of summation.
+/// The edges are grouped in chunks with bounding boxes, and the Green's moment terms
+/// of the path along the polygon from its first vertex are summed per vertex (prefix
+/// sums). Against one cut line, a chunk whose box lies wholly on the wet side adds its
+/// precomputed terms, a chunk wholly dry adds nothing, and only the chunks that the
+/// line crosses are walked edge by edge (the Sutherland–Hodgman rule of
+/// [`clip_integrals`], with the cut-line edges joining each exit crossing to the next
+/// entry). Against two lines ([`PreparedPolygon::clip2`]) the vertices fall into runs
+/// of one class (outside the first half-plane, inside it and outside the second,
+/// inside both; whole chunks at once where the boxes decide): only the first vertex of
+/// each run and the edge into the next go through the clip stages, and a run inside
+/// both adds the difference of two prefix sums. The results equal [`clip_integrals`]
+/// up to the order of summation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PreparedPolygon {
     vertices: Vec<[f64; 2]>,
     edges: Vec<[f64; 3]>,
     chunks: Vec<Chunk>,
+    /// `prefix_terms[i]`: the sums of the Green's moment terms of the edges 0 → 1, …,
+    /// i − 1 → i (the path from vertex 0 to vertex i).
+    prefix_terms: Vec<[f64; MOMENT_TERMS]>,
     /// The bounding box of the whole polygon, y and z ranges.
     y_range: [f64; 2],
     z_range: [f64; 2],
@@ -548,23 +576,26 @@ impl PreparedPolygon {
                         terms[k] += edges[i][k];
                     }
                 }
-                let mut inner_terms = [0.0; MOMENT_TERMS];
-                for i in first_edge..end_edge - 1 {
-                    let t = edge_all_terms(polygon[i], polygon[(i + 1) % n]);
-                    for k in 0..MOMENT_TERMS {
-                        inner_terms[k] += t[k];
-                    }
-                }
                 Chunk {
                     first_edge,
                     end_edge,
                     y_range,
                     z_range,
                     terms,
-                    inner_terms,
                 }
             })
             .collect();
+        let mut prefix_terms = Vec::with_capacity(n);
+        let mut path = [0.0; MOMENT_TERMS];
+        for i in 0..n {
+            prefix_terms.push(path);
+            if i + 1 < n {
+                let t = edge_all_terms(polygon[i], polygon[i + 1]);
+                for k in 0..MOMENT_TERMS {
+                    path[k] += t[k];
+                }
+            }
+        }
         let range = |axis: usize| {
             polygon
                 .iter()
@@ -574,6 +605,7 @@ impl PreparedPolygon {
         };
         Self {
             vertices: polygon.to_vec(),
+            prefix_terms,
             edges,
             chunks,
             y_range: range(0),
@@ -598,11 +630,12 @@ impl PreparedPolygon {
     /// wedge or strip).
     ///
     /// The polygon is passed through two Sutherland–Hodgman stages in a row, one vertex
-    /// at a time, into the Green's-theorem sums, so nothing is stored. Chunks whose box
-    /// lies inside both half-planes add their precomputed terms; chunks wholly outside
-    /// one of them are skipped but for their first and last vertices (the skipped ones
-    /// produce no output). Equal to clipping by one line and then the other, up to the
-    /// order of summation. Second moments: ∫y² dA = Σ cᵢ (yᵢ² + yᵢyᵢ₊₁ + yᵢ₊₁²)/12,
+    /// at a time, into the Green's-theorem sums, so nothing is stored. Runs of vertices
+    /// inside both half-planes add the difference of their prefix sums; runs wholly
+    /// outside one of them are skipped but for their first and last vertices (the
+    /// skipped ones produce no output). Equal to clipping by one line and then the
+    /// other, up to the order of summation. Second moments:
+    /// ∫y² dA = Σ cᵢ (yᵢ² + yᵢyᵢ₊₁ + yᵢ₊₁²)/12,
     /// ∫yz dA = Σ cᵢ (yᵢzᵢ₊₁ + 2yᵢzᵢ + 2yᵢ₊₁zᵢ₊₁ + yᵢ₊₁zᵢ)/24, ∫z² dA likewise.
     #[must_use]
     pub fn clip2(&self, first: HalfPlane, second: HalfPlane) -> SectionMoments {
@@ -634,32 +667,76 @@ impl PreparedPolygon {
                 },
             },
         };
+        // Runs of consecutive vertices of one class: the first vertex of each run goes
+        // through the stages, the rest are jumped over ([`PreparedPolygon::feed_run`]).
+        let mut run = (0, VertexClass::of(self.vertices[0], first, second));
         for chunk in &self.chunks {
             let (e0, e1) = (chunk.first_edge, chunk.end_edge);
-            let sides = (chunk.side_of(first), chunk.side_of(second));
-            if e1 - e0 < 2 || sides.0 == BoxSide::Crossed || sides.1 == BoxSide::Crossed {
-                for &p in &self.vertices[e0..e1] {
-                    clip.push(p);
+            let whole = match (chunk.side_of(first), chunk.side_of(second)) {
+                (BoxSide::Outside, _) => Some(VertexClass::OutsideFirst),
+                (BoxSide::Inside, BoxSide::Outside) => Some(VertexClass::OutsideSecond),
+                (BoxSide::Inside, BoxSide::Inside) => Some(VertexClass::Inside),
+                _ => None,
+            };
+            match whole {
+                Some(class) if class == run.1 => {}
+                Some(class) => {
+                    if e0 > run.0 {
+                        self.feed_run(&mut clip, run, e0 - 1);
+                        run = (e0, class);
+                    } else {
+                        run.1 = class;
+                    }
                 }
-                continue;
-            }
-            let last = self.vertices[e1 - 1];
-            clip.push(self.vertices[e0]);
-            match sides {
-                (BoxSide::Outside, _) => clip.first.jump_to(last),
-                (_, BoxSide::Outside) => {
-                    clip.first.jump_to(last);
-                    clip.rest.stage.jump_to(last);
-                }
-                _ => {
-                    clip.first.jump_to(last);
-                    clip.rest.stage.jump_to(last);
-                    clip.rest.sums.acc.add_path(&chunk.inner_terms, last);
-                    clip.rest.sums.last_tag = false;
+                None => {
+                    for i in e0..e1 {
+                        let class = VertexClass::of(self.vertices[i], first, second);
+                        if class != run.1 {
+                            if i > run.0 {
+                                self.feed_run(&mut clip, run, i - 1);
+                                run = (i, class);
+                            } else {
+                                run.1 = class;
+                            }
+                        }
+                    }
                 }
             }
         }
+        self.feed_run(&mut clip, run, n - 1);
         clip.finish()
+    }
+
+    /// Pass the run of vertices `start..=end` (all of one class) through the stages:
+    /// the first vertex one by one, the rest by jumping over them. Vertices outside the
+    /// first half-plane give no output of the first stage; vertices inside it and
+    /// outside the second pass the first stage and give no output of the second; the
+    /// edges between vertices inside both are the clipped polygon's own, whose
+    /// Green's terms are the difference of the prefix sums.
+    #[inline(always)]
+    fn feed_run<F: FnMut([f64; 2], [f64; 2])>(
+        &self,
+        clip: &mut TwoLineClip<F>,
+        (start, class): (usize, VertexClass),
+        end: usize,
+    ) {
+        clip.push(self.vertices[start]);
+        if end == start {
+            return;
+        }
+        let last = self.vertices[end];
+        clip.first.jump_to(last);
+        match class {
+            VertexClass::OutsideFirst => {}
+            VertexClass::OutsideSecond => clip.rest.stage.jump_to(last),
+            VertexClass::Inside => {
+                clip.rest.stage.jump_to(last);
+                let (from, to) = (&self.prefix_terms[start], &self.prefix_terms[end]);
+                let terms: [f64; MOMENT_TERMS] = std::array::from_fn(|k| to[k] - from[k]);
+                clip.rest.sums.acc.add_path(&terms, last);
+                clip.rest.sums.last_tag = false;
+            }
+        }
     }
 
     /// Integrals over the part where a·y + b·z + c ≥ 0 (as [`clip_integrals`]).
@@ -922,9 +999,10 @@ mod tests {
 
     #[test]
     fn inv_two_line_clip_equals_clipping_twice() {
-        // The streaming two-stage clip (with its chunk shortcuts) against clipping the
-        // polygon explicitly by the first line and integrating the result clipped by the
-        // second, for random line pairs through the wavy non-convex section.
+        // The streaming two-stage clip (with its chunk and run shortcuts) against
+        // clipping the polygon explicitly by the first line and integrating the result
+        // clipped by the second, for random line pairs through the wavy non-convex
+        // section: the moments and the edges on the first line.
         let poly = wavy_section(30, 0.5);
         let prepared = PreparedPolygon::new(&poly);
         let mut uniform = uniform_sequence(987_654_321);
@@ -935,13 +1013,37 @@ mod tests {
             HalfPlane::new(sa, -ca, u() * 24.0 - 12.0)
         };
         let mut cut_both = 0;
+        let mut with_cut = 0;
         for _ in 0..4000 {
             let (l1, l2) = (line(&mut uniform), line(&mut uniform));
             let once = clipped_polygon(&poly, l1);
             let direct = clip_integrals(&once, l2.a, l2.b, l2.c);
-            let moments = prepared.clip2(l1, l2);
+            let mut cut = [0.0f64; 3];
+            let moments = prepared.clip2_with_cut(l1, l2, |p, q| {
+                cut[0] += q[0] - p[0];
+                cut[1] += q[1] - p[1];
+                cut[2] += p[0] * q[1] - q[0] * p[1];
+            });
             let fast = moments.first;
-            let by_triangles = moments_by_triangles(&clip_polygon_twice(&poly, l1, l2));
+            let twice = clip_polygon_twice(&poly, l1, l2);
+            // The cut edges: the edges of the explicit result with both ends on the
+            // first line, summed as vectors and as Green's area terms.
+            let mut cut_explicit = [0.0f64; 3];
+            for (i, &p) in twice.iter().enumerate() {
+                let q = twice[(i + 1) % twice.len()];
+                if l1.value(p).abs() < 1e-9 && l1.value(q).abs() < 1e-9 {
+                    cut_explicit[0] += q[0] - p[0];
+                    cut_explicit[1] += q[1] - p[1];
+                    cut_explicit[2] += p[0] * q[1] - q[0] * p[1];
+                }
+            }
+            for (x, y) in cut.iter().zip(cut_explicit) {
+                assert!((x - y).abs() < 1e-9 * scale, "cut {cut:?} {cut_explicit:?}");
+            }
+            if cut_explicit[0].abs() + cut_explicit[1].abs() > 0.1 {
+                with_cut += 1;
+            }
+            let by_triangles = moments_by_triangles(&twice);
             let green = [
                 moments.yy_m4,
                 moments.yz_m4,
@@ -969,8 +1071,8 @@ mod tests {
             }
         }
         assert!(
-            cut_both > 1000,
-            "the random lines must cut the polygon: {cut_both}"
+            cut_both > 1000 && with_cut > 1000,
+            "the random lines must cut the polygon: {cut_both}, {with_cut} with a cut"
         );
         // With a second half-plane that holds everywhere, the one-line clip.
         let everywhere = HalfPlane::new(0.0, 0.0, 1.0);
