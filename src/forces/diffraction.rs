@@ -49,7 +49,9 @@ pub enum DiffractionError {
 pub struct DiffractionForce {
     /// Relative headings of the table, rad, increasing in [0, 2π).
     headings_rad: Vec<f64>,
-    /// `table[component * headings + heading]`: X_D per unit amplitude, 6 DOFs.
+    /// `table[heading * components + component]`: X_D per unit amplitude, 6 DOFs
+    /// (heading-major, so that the two columns an evaluation interpolates between are
+    /// two contiguous runs over the components).
     table: Vec<[Complex64; 6]>,
     omega_rad_s: Vec<f64>,
     wavenumber_per_m: Vec<f64>,
@@ -109,9 +111,9 @@ impl DiffractionForce {
         };
         let n = waves.omega_rad_s.len();
         let mut table = Vec::with_capacity(n * columns.len());
-        for &w in &waves.omega_rad_s {
-            let last = omega.len() - 1;
-            for column in &columns {
+        let last = omega.len() - 1;
+        for column in &columns {
+            for &w in &waves.omega_rad_s {
                 let x = if w > omega[last] {
                     [Complex64::new(0.0, 0.0); 6]
                 } else {
@@ -152,14 +154,18 @@ impl DiffractionForce {
             return [f64::NAN; 6];
         };
         let (lo, hi, frac) = (bracket.lower(), bracket.upper(), bracket.upper_weight());
-        let columns = self.headings_rad.len();
         let (sb, cb) = self.direction_rad.sin_cos();
         let travel = x_m * cb + y_m * sb;
         let mut out = [0.0; 6];
         let [omega_max, k_max, phase_max] = self.largest;
         let polynomial =
             omega_max * t_s.abs() + k_max * travel.abs() + phase_max <= REDUCTION_LIMIT_RAD;
-        for j in 0..self.omega_rad_s.len() {
+        let n = self.omega_rad_s.len();
+        let (lower, upper) = (
+            &self.table[lo * n..(lo + 1) * n],
+            &self.table[hi * n..(hi + 1) * n],
+        );
+        for j in 0..n {
             let theta =
                 self.omega_rad_s[j] * t_s - self.wavenumber_per_m[j] * travel + self.phase_rad[j];
             let (sin, cos) = if polynomial {
@@ -169,7 +175,7 @@ impl DiffractionForce {
             };
             let a = self.amplitude_m[j];
             let c = Complex64::new(a * cos, a * sin);
-            let (a, b) = (&self.table[j * columns + lo], &self.table[j * columns + hi]);
+            let (a, b) = (&lower[j], &upper[j]);
             for d in 0..6 {
                 let x = a[d] * (1.0 - frac) + b[d] * frac;
                 out[d] += x.re * c.re - x.im * c.im;
