@@ -100,6 +100,48 @@ fn inv_sectional_phase_walk_matches_direct_phases() {
     eprintln!("worst difference from the reference path: {worst:.2e} of the scale");
 }
 
+/// The heading nodes of a run's tables are filled when a force evaluation first needs
+/// them: the force at a state must not depend on which nodes earlier evaluations
+/// filled, nor in what order. One run's tables are filled sweeping the heading up,
+/// another's sweeping it down, a third's only at the state asked: the forces are equal
+/// bit for bit.
+#[test]
+fn inv_sectional_forces_do_not_depend_on_the_order_tables_fill() {
+    let ship = ropax();
+    let (_, sectional) = models(&ship);
+    let sea = seed_sea(35f64.to_radians(), 5, ship.forces.hydrostatic.g_m_s2());
+    let headings: Vec<f64> = (0..48).map(|i| -3.0 + 0.13 * f64::from(i)).collect();
+    let state_at = |yaw: f64| {
+        let mut s = prescribed(&ship, 40.0);
+        s.eta[5] = yaw;
+        s
+    };
+    let (up, down) = (
+        sectional.prepare_waves(&sea).unwrap(),
+        sectional.prepare_waves(&sea).unwrap(),
+    );
+    let forces_up: Vec<[f64; 6]> = headings
+        .iter()
+        .map(|&y| dofs(&sectional.force(&state_at(y), &up, 40.0)))
+        .collect();
+    let mut forces_down: Vec<[f64; 6]> = headings
+        .iter()
+        .rev()
+        .map(|&y| dofs(&sectional.force(&state_at(y), &down, 40.0)))
+        .collect();
+    forces_down.reverse();
+    assert_eq!(forces_up, forces_down);
+    for (i, &y) in headings.iter().enumerate().step_by(7) {
+        let fresh = sectional.prepare_waves(&sea).unwrap();
+        assert_eq!(
+            dofs(&sectional.force(&state_at(y), &fresh, 40.0)),
+            forces_up[i]
+        );
+    }
+    // The sweep crosses the nodes: the forces change with the heading.
+    assert!(forces_up.windows(2).all(|w| w[0] != w[1]));
+}
+
 /// In calm water the sectional path is the calm-water hydrostatics: the same sections,
 /// the same trapezoidal rule, the same clipped polygons (a different clipping routine),
 /// so they agree to round-off, here in six states from upright to 40° heel with trim

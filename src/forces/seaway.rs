@@ -294,6 +294,15 @@ impl SeaForces {
         ramp_factor(t_s, self.wave_ramp_s)
     }
 
+    /// Tabulate now what the Froude–Krylov model of the run would otherwise tabulate
+    /// when first needed (the sectional path's heading nodes): for benches that time
+    /// the time stepping apart from the set-up. The results do not change.
+    pub fn fill_tables(&self) {
+        if let FroudeKrylovRun::Sectional(model, waves) = &self.froude_krylov {
+            model.fill_all_nodes(waves);
+        }
+    }
+
     /// The realisation of this run.
     #[must_use]
     pub fn waves(&self) -> &WaveComponents {

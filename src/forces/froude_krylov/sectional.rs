@@ -99,6 +99,8 @@
 //!   method Laidyn", 18th Int. Conf. on Hydrodynamics in Ship Design, Safety and
 //!   Operation (HydroNav), Gdańsk 2010 (the sectional non-linear Froude–Krylov forces).
 
+use std::sync::{Mutex, OnceLock, PoisonError};
+
 use nalgebra::Vector3;
 use rustfft::num_complex::Complex64;
 
@@ -562,14 +564,16 @@ impl SectionalFroudeKrylov {
         let waves = PreparedWaves::new(waves)?;
         let n = waves.len();
         let padded = n.div_ceil(LANES) * LANES;
-        let rho_g = self.hull.rho_g_n_m3();
         let pad = |v: &[f64]| {
             let mut p = v.to_vec();
             p.resize(padded, 0.0);
             p
         };
         let stations = self.stations.len();
-        let mut node_columns = vec![0.0f32; stations * HEADING_NODES * NODE_COLUMNS * padded];
+        // The heading nodes' columns are filled when a force evaluation first needs
+        // them ([`SectionalFroudeKrylov::fill_node`]): a run that keeps its course
+        // touches a few of the 33.
+        let node_columns = NodeTables::new(stations * NODE_COLUMNS * padded);
         let mut station_columns = vec![0.0f32; stations * STATION_COLUMNS * padded];
         for (si, st) in self.stations.iter().enumerate() {
             let rates = &mut station_columns
@@ -581,25 +585,6 @@ impl SectionalFroudeKrylov {
                 rates[interleaved::<STATION_COLUMNS>(1, j)] = k2 as f32;
                 rates[interleaved::<STATION_COLUMNS>(2, j)] =
                     decay_fit_rate_per_m(k, st.fit_depth_m) as f32;
-            }
-            for node in 0..HEADING_NODES {
-                let s = node as f64 / (HEADING_NODES - 1) as f64;
-                let base = (si * HEADING_NODES + node) * NODE_COLUMNS * padded;
-                let columns = &mut node_columns[base..base + NODE_COLUMNS * padded];
-                for j in 0..n {
-                    let k = waves.wavenumber_per_m()[j];
-                    let a = waves.amplitude_m()[j] * self.strip_average(st, k, s);
-                    let (mean, slope) = side_line_factors(k * st.fit_half_breadth_m * s);
-                    columns[interleaved::<NODE_COLUMNS>(0, j)] = (a * mean) as f32;
-                    columns[interleaved::<NODE_COLUMNS>(1, j)] = (a * k * slope) as f32;
-                    if !st.contour.is_empty() {
-                        let e = exact_section_force(&st.contour, k, s, st.z_ref_m, rho_g);
-                        for (m, v) in e.iter().enumerate() {
-                            let part = if EXACT_IS_REAL[m] { v.re } else { v.im };
-                            columns[interleaved::<NODE_COLUMNS>(2 + m, j)] = (a * part) as f32;
-                        }
-                    }
-                }
             }
         }
         let largest = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
@@ -615,6 +600,55 @@ impl SectionalFroudeKrylov {
             node_columns,
             station_columns,
         })
+    }
+
+    /// Fill heading node `node` of every station in `columns` (a run's node columns,
+    /// [`SectionalWaves`]): the field amplitudes a·A·cos u and a·A·k·sinc u and the exact
+    /// linear section force of each component at |sin μ| = node / 32.
+    fn fill_node(&self, waves: &PreparedWaves, padded: usize, node: usize, columns: &mut [f32]) {
+        debug_assert_eq!(columns.len(), self.stations.len() * NODE_COLUMNS * padded);
+        let n = waves.len();
+        let rho_g = self.hull.rho_g_n_m3();
+        let s = node as f64 / (HEADING_NODES - 1) as f64;
+        for (si, st) in self.stations.iter().enumerate() {
+            let columns = &mut columns[si * NODE_COLUMNS * padded..][..NODE_COLUMNS * padded];
+            for j in 0..n {
+                let k = waves.wavenumber_per_m()[j];
+                let a = waves.amplitude_m()[j] * self.strip_average(st, k, s);
+                let (mean, slope) = side_line_factors(k * st.fit_half_breadth_m * s);
+                columns[interleaved::<NODE_COLUMNS>(0, j)] = (a * mean) as f32;
+                columns[interleaved::<NODE_COLUMNS>(1, j)] = (a * k * slope) as f32;
+                if !st.contour.is_empty() {
+                    let e = exact_section_force(&st.contour, k, s, st.z_ref_m, rho_g);
+                    for (m, v) in e.iter().enumerate() {
+                        let part = if EXACT_IS_REAL[m] { v.re } else { v.im };
+                        columns[interleaved::<NODE_COLUMNS>(2 + m, j)] = (a * part) as f32;
+                    }
+                }
+            }
+        }
+    }
+
+    /// The columns of heading node `node` of `run`, filled if no evaluation has needed
+    /// them yet.
+    fn node<'a>(&self, run: &'a SectionalWaves, node: usize) -> &'a [f32] {
+        run.node_columns.get_or_fill(node, |columns| {
+            self.fill_node(&run.waves, run.padded, node, columns)
+        })
+    }
+
+    /// The columns of heading nodes `node` and `node + 1` of `run`.
+    fn node_pair<'a>(&self, run: &'a SectionalWaves, node: usize) -> (&'a [f32], &'a [f32]) {
+        (self.node(run, node), self.node(run, node + 1))
+    }
+
+    /// Fill every heading node of `run` that no evaluation has filled yet (what the
+    /// force evaluations would fill as the heading visits them; the values are the
+    /// same).
+    pub fn fill_all_nodes(&self, run: &SectionalWaves) {
+        for node in 0..HEADING_NODES {
+            self.node(run, node);
+        }
     }
 
     /// Gravity + buoyancy + Froude–Krylov force, body axes, about the CG.
@@ -649,6 +683,7 @@ impl SectionalFroudeKrylov {
         let frac = pos - node as f64;
         let odd = if sin_mu < 0.0 { -1.0 } else { 1.0 };
         let parity = [1.0, odd, 1.0, odd, 1.0, odd];
+        let tables = self.node_pair(run, node);
 
         // The phase walk (module docs, "Cost"): the along-wave coordinate of the station
         // reference points is ξ_s = ξ_0 + (h_x + h_z tan θ₀)(x_s − x_0), linear in x_s,
@@ -676,7 +711,7 @@ impl SectionalFroudeKrylov {
                 },
             };
             let (raw_sums, raw_exact) =
-                run.station_sums(self.simd, &mut walk, step, si, node, frac, has_table);
+                run.station_sums(self.simd, &mut walk, step, si, tables, frac, has_table);
             let sums: [f64; SUMS] = raw_sums.map(|v| wave_scale * v);
             let field = LocalField::from_sums(&sums, h_now);
             let mut section = self.section_force(st, &place, &field);
@@ -725,10 +760,11 @@ pub struct SectionalWaves {
     omega_rad_s: Vec<f64>,
     wavenumber_per_m: Vec<f64>,
     phase_rad: Vec<f64>,
-    /// `[(station · HEADING_NODES + node) · NODE_COLUMNS · padded + i]` with `i` the
-    /// [`interleaved`] index of (column, j): the field amplitudes and the exact linear
-    /// section force ([`NODE_COLUMNS`]; zero for the force of a station dry at rest).
-    node_columns: Vec<f32>,
+    /// Per heading node `[station · NODE_COLUMNS · padded + i]`, `i` the [`interleaved`]
+    /// index of (column, j): the field amplitudes and the exact linear section force
+    /// ([`NODE_COLUMNS`]; zero for the force of a station dry at rest); filled by the
+    /// first evaluation that needs the node ([`NodeTables`]).
+    node_columns: NodeTables,
     /// `[station · STATION_COLUMNS · padded + i]`, `i` the [`interleaved`] index of
     /// (column, j): κ₁, κ₂, κ.
     station_columns: Vec<f32>,
@@ -736,6 +772,60 @@ pub struct SectionalWaves {
     largest_omega_rad_s: f64,
     largest_wavenumber_per_m: f64,
     largest_phase_rad: f64,
+}
+
+/// The heading nodes' columns of a run, each filled by the first force evaluation that
+/// needs it: a run that keeps its course touches a few of the [`HEADING_NODES`]. The
+/// buffers are allocated when the run is prepared and handed out once each, so filling
+/// a node inside the time step allocates nothing; afterwards a node is one atomic load
+/// away ([`OnceLock::get`]). A node's values are those a full tabulation would give.
+#[derive(Debug)]
+struct NodeTables {
+    nodes: Vec<OnceLock<Vec<f32>>>,
+    /// Buffers not yet handed out.
+    spare: Mutex<Vec<Vec<f32>>>,
+    /// Length of one node's columns.
+    node_len: usize,
+}
+
+impl NodeTables {
+    fn new(node_len: usize) -> Self {
+        Self {
+            nodes: (0..HEADING_NODES).map(|_| OnceLock::new()).collect(),
+            spare: Mutex::new((0..HEADING_NODES).map(|_| vec![0.0; node_len]).collect()),
+            node_len,
+        }
+    }
+
+    /// The columns of node `node`, filled by `fill` (given zeros) if not yet.
+    fn get_or_fill(&self, node: usize, fill: impl FnOnce(&mut [f32])) -> &[f32] {
+        self.nodes[node].get_or_init(|| {
+            let spare = self
+                .spare
+                .lock()
+                .unwrap_or_else(PoisonError::into_inner)
+                .pop();
+            let mut columns = spare.unwrap_or_else(|| vec![0.0; self.node_len]);
+            fill(&mut columns);
+            columns
+        })
+    }
+
+    /// Bytes of all nodes' columns.
+    fn bytes(&self) -> usize {
+        HEADING_NODES * self.node_len * std::mem::size_of::<f32>()
+    }
+}
+
+impl Clone for NodeTables {
+    fn clone(&self) -> Self {
+        let spare = self.spare.lock().unwrap_or_else(PoisonError::into_inner);
+        Self {
+            nodes: self.nodes.clone(),
+            spare: Mutex::new(spare.clone()),
+            node_len: self.node_len,
+        }
+    }
 }
 
 impl SectionalWaves {
@@ -748,8 +838,7 @@ impl SectionalWaves {
     /// Size of the run's tables, bytes.
     #[must_use]
     pub fn table_bytes(&self) -> usize {
-        self.node_columns.len() * std::mem::size_of::<f32>()
-            + self.station_columns.len() * std::mem::size_of::<f32>()
+        self.node_columns.bytes() + self.station_columns.len() * std::mem::size_of::<f32>()
     }
 
     /// A bound on |θ_j| = |ω_j t − k_j ξ + ε_j| over the components for |ξ| ≤ `xi_m`,
@@ -770,7 +859,7 @@ impl SectionalWaves {
         walk: &mut PhaseWalk,
         step: WalkStep,
         si: usize,
-        node: usize,
+        tables: (&[f32], &[f32]),
         frac: f64,
         with_table: bool,
     ) -> ([f64; SUMS], [f64; 6]) {
@@ -782,16 +871,16 @@ impl SectionalWaves {
         };
         if simd == Simd::Reference || reference {
             return self
-                .station_sums_on::<Reference, false>(walk, step, si, node, frac, with_table);
+                .station_sums_on::<Reference, false>(walk, step, si, tables, frac, with_table);
         }
         #[cfg(target_arch = "x86_64")]
         if simd == Simd::Avx2Fma {
             // SAFETY: `simd` is Avx2Fma only when the CPU has AVX2 and FMA
             // (`Simd::detect`, `SectionalFroudeKrylov::with_simd`), the only requirement
             // of the call.
-            return unsafe { self.station_sums_avx2_fma(walk, step, si, node, frac, with_table) };
+            return unsafe { self.station_sums_avx2_fma(walk, step, si, tables, frac, with_table) };
         }
-        self.station_sums_on::<Plain, false>(walk, step, si, node, frac, with_table)
+        self.station_sums_on::<Plain, false>(walk, step, si, tables, frac, with_table)
     }
 
     /// [`SectionalWaves::station_sums_on`] compiled for AVX2 and FMA.
@@ -803,16 +892,16 @@ impl SectionalWaves {
         walk: &mut PhaseWalk,
         step: WalkStep,
         si: usize,
-        node: usize,
+        tables: (&[f32], &[f32]),
         frac: f64,
         with_table: bool,
     ) -> ([f64; SUMS], [f64; 6]) {
-        self.station_sums_on::<Fused, true>(walk, step, si, node, frac, with_table)
+        self.station_sums_on::<Fused, true>(walk, step, si, tables, frac, with_table)
     }
 
     /// The wave sums of station `si` (module docs: S₀ … S₉ of the local field, and the
-    /// six exact linear section forces), at |sin μ| between heading nodes `node` and
-    /// `node + 1` with weight `frac` on the upper; the table part only when
+    /// six exact linear section forces), at |sin μ| between the heading nodes of
+    /// `tables` (their columns, lower and upper) with weight `frac` on the upper; the table part only when
     /// `with_table`. The phasors e^{iθ_j} of the station come from `step`: computed
     /// from θ_j = ω_j t − k_j ξ + ε_j (a start), or the previous station's turned by
     /// e^{−i k_j Δξ} (a walk, [`PhaseWalk`]); runs of more than [`WALK_COMPONENTS`]
@@ -833,14 +922,13 @@ impl SectionalWaves {
         walk: &mut PhaseWalk,
         step: WalkStep,
         si: usize,
-        node: usize,
+        tables: (&[f32], &[f32]),
         frac: f64,
         with_table: bool,
     ) -> ([f64; SUMS], [f64; 6]) {
         let p = self.padded;
-        let lower_base = (si * HEADING_NODES + node) * NODE_COLUMNS * p;
-        let node_data = &self.node_columns[lower_base..lower_base + 2 * NODE_COLUMNS * p];
-        let (lo_blocks, hi_blocks) = node_data.split_at(NODE_COLUMNS * p);
+        let block = si * NODE_COLUMNS * p..(si + 1) * NODE_COLUMNS * p;
+        let (lo_blocks, hi_blocks) = (&tables.0[block.clone()], &tables.1[block]);
         let (lo_blocks, hi_blocks) = (
             lo_blocks.as_chunks::<{ NODE_COLUMNS * LANES }>().0,
             hi_blocks.as_chunks::<{ NODE_COLUMNS * LANES }>().0,
