@@ -1,6 +1,7 @@
 //! The scaling table of issue 6 in one command:
 //! `RAYON_NUM_THREADS=1 cargo bench --bench scaling` (a plain main, not criterion: each
-//! point is one run, seconds long, timed once; the set-up is timed apart).
+//! point is the median of three runs, seconds long, of one prepared run; the set-up,
+//! with the sectional tables filled whole, is timed apart).
 //!
 //! The RoPax course keeping of `configs/bench_standard.toml` (16.5 kn, stern-quartering
 //! JONSWAP Hs 4.8 m, T1 5.9 s, sectional Froude–Krylov, dt 0.05 s), varied one factor at
@@ -167,11 +168,24 @@ fn main() {
         let path = run_file(dir.path(), p);
         let start = Instant::now();
         let prepared = prepare(&path).unwrap_or_else(|e| panic!("{}: {e}", p.factor));
+        // The heading nodes of the sectional tables are filled on first use: here
+        // before the clock of the run starts, so that they count as set-up.
+        if let Some(sea) = &prepared.simulator.forces.sea {
+            sea.fill_tables();
+        }
         let setup_s = start.elapsed().as_secs_f64();
-        let start = Instant::now();
-        let outcome = execute(&prepared);
-        let run_s = start.elapsed().as_secs_f64();
-        std::hint::black_box(&outcome);
+        // The median of three runs of the prepared run (the host's speed wanders).
+        let mut times: Vec<f64> = (0..3)
+            .map(|_| {
+                let start = Instant::now();
+                let outcome = execute(&prepared);
+                let run_s = start.elapsed().as_secs_f64();
+                std::hint::black_box(&outcome);
+                run_s
+            })
+            .collect();
+        times.sort_by(f64::total_cmp);
+        let run_s = times[1];
         let evaluations = 4.0 * p.duration_s / 0.05;
         println!(
             "| {} | {} | {} s | {:.2} s | {:.2} ms | {:.1} µs | {:.2} s |",
