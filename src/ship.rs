@@ -6,7 +6,7 @@
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
 use crate::config::ship::{ResistanceConfig, RollInertia, ShipConfig};
-use crate::dynamics::mass_matrix::MassMatrix;
+use crate::dynamics::mass_matrix::{EquationsOfMotion, MassMatrix};
 use crate::error::{ConfigError, HydrostaticsError, SimError, WaveForceError};
 use crate::forces::calm_water::CalmWaterForces;
 use crate::forces::froude_krylov::{CalmPosition, WettedHull};
@@ -620,6 +620,7 @@ fn manoeuvring_hull(
         a11_kg: added[(0, 0)],
         a22_kg: added[(1, 1)],
         a26_kg_m: added[(1, 5)],
+        equations: EquationsOfMotion::default(),
     }
 }
 

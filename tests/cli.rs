@@ -837,6 +837,13 @@ fn err_bad_wave_model_keys_name_the_key_and_range() {
             vec!["key `memory_stages`", "\"interpolated\""],
         ),
         (
+            "equations_of_motion = \"fossen\"\n",
+            vec![
+                "key `equations_of_motion` = \"fossen\"",
+                "\"seed\" or \"full_added_mass_coriolis\"",
+            ],
+        ),
+        (
             "memory_s = 0.001\n",
             vec!["key `memory_s` = 0.001", "at least dt_s"],
         ),

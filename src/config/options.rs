@@ -45,6 +45,49 @@ pub enum FroudeKrylovPath {
     Panel,
 }
 
+/// The equations of motion's Coriolis–centripetal terms (key `equations_of_motion`;
+/// [`crate::dynamics::mass_matrix`] gives both in full).
+///
+/// [`FullAddedMassCoriolis`](Self::FullAddedMassCoriolis) is not the default because it
+/// is not the seed's model and because its rotational added-mass terms act on the
+/// wave-frequency motions: with the infinite-frequency added masses it gives roll
+/// moments of heave and pitch added mass (≈ (a₃₃ v² + a₅₅ r²) φ in a heeled turn, a
+/// quarter of the roll restoring: the roll period in a steady turn 22.7 s against 19 s
+/// straight), a parasitic roll moment at wave periods about twice the linear wave roll
+/// excitation, difference-frequency roll forcing near ω_φ in irregular seas, and a
+/// mean forward push in waves (issue 21). Fossen's unified model, where it comes from,
+/// linearises C_A about the forward speed only.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum EquationsOfMotion {
+    /// The seed's equations (5): the rigid-body Coriolis–centripetal terms in full
+    /// (m ω × v and Euler's ω × I_g ω), and of the added masses only (m + a₂₂)(r v − q w)
+    /// in surge and (m + a₁₁)(p w − r u) in sway (the default).
+    #[default]
+    Seed,
+    /// Fossen's body-frame C_RB(ν) ν + C_A(ν) ν with the full constant added-mass
+    /// matrix (Fossen 2011, eq. 6.43): kept for comparison, not the default (above).
+    FullAddedMassCoriolis,
+}
+
+impl EquationsOfMotion {
+    /// The key `equations_of_motion`: `"seed"` (the default) or
+    /// `"full_added_mass_coriolis"`.
+    ///
+    /// # Errors
+    /// [`ConfigError::OutOfRange`] for any other name.
+    pub fn from_key(c: &Checker, name: Option<&str>) -> Result<Self, ConfigError> {
+        match name {
+            None | Some("seed") => Ok(Self::Seed),
+            Some("full_added_mass_coriolis") => Ok(Self::FullAddedMassCoriolis),
+            Some(other) => Err(c.error(
+                "equations_of_motion",
+                format!("\"{other}\""),
+                "\"seed\" or \"full_added_mass_coriolis\"",
+            )),
+        }
+    }
+}
+
 impl MemoryStages {
     /// The key `memory_stages`: `"interpolated"` (the default), `"stage_velocity"` or
     /// `"frozen"`.

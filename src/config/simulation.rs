@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::check::Checker;
-use super::options::{FroudeKrylovPath, MemoryModel, MemoryStages};
+use super::options::{EquationsOfMotion, FroudeKrylovPath, MemoryModel, MemoryStages};
 use super::sea::{RawWaves, SeaState};
 use super::ship::ShipConfig;
 use super::toml_file::{FileKind, parse_toml_as, read_config_input};
@@ -60,6 +60,9 @@ pub struct RawSimulation {
     pub output_interval_s: Option<f64>,
     /// Roll beyond which the run stops as a capsize, degrees (default 50).
     pub capsize_roll_deg: Option<f64>,
+    /// Coriolis terms of the equations of motion: `"seed"` (default) or
+    /// `"full_added_mass_coriolis"`.
+    pub equations_of_motion: Option<String>,
     /// The manoeuvre.
     pub manoeuvre: RawManoeuvre,
     /// The sea (absent: the calm-water model without radiation memory).
@@ -198,6 +201,8 @@ pub struct SimulationConfig {
     pub manoeuvre_name: String,
     /// The sea and the wave-model options (`None`: calm-water model).
     pub seaway: Option<SeawayConfig>,
+    /// The equations of motion (calm water and waves).
+    pub equations_of_motion: EquationsOfMotion,
 }
 
 /// The longest run accepted, s (one week): a longer one is a typo.
@@ -223,7 +228,10 @@ impl SimulationConfig {
         let (manoeuvre, speed_kn, course_rad) =
             m.check(&c, timing.duration_s, ship.rudder_max_rad.to_degrees())?;
         let seaway = raw.seaway(&c, timing.dt_s, timing.duration_s)?;
+        let equations_of_motion =
+            EquationsOfMotion::from_key(&c, raw.equations_of_motion.as_deref())?;
         Ok(Self {
+            equations_of_motion,
             path: path.to_path_buf(),
             seaway,
             ship,

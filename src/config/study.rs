@@ -17,6 +17,7 @@
 //! froude_krylov = "sectional"  # or "panel" (default "sectional")
 //! memory_s = 60.0              # radiation memory (default: the kernels' own)
 //! memory_model = "convolution"  # or "state_space" (default "convolution")
+//! equations_of_motion = "seed"  # or "full_added_mass_coriolis" (default "seed")
 //! roll_disturbance_deg = 0.02  # symmetry-breaking roll moment, std as a static heel,
 //!                              # in [0, 1] degrees (default 0.02; 0 switches it off)
 //! output = "../results/polar"  # study folder, relative to this file like `ship`
@@ -53,7 +54,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::check::Checker;
-use super::options::{FroudeKrylovPath, MemoryModel};
+use super::options::{EquationsOfMotion, FroudeKrylovPath, MemoryModel};
 use super::sea::{RawWaves, SeaState};
 use super::toml_file::{FileKind, parse_toml_as, read_config_input};
 use crate::error::ConfigError;
@@ -162,6 +163,8 @@ pub struct RawStudy {
     pub memory_s: Option<f64>,
     /// Radiation memory: `"convolution"` or `"state_space"`.
     pub memory_model: Option<String>,
+    /// Equations of motion: `"seed"` or `"full_added_mass_coriolis"`.
+    pub equations_of_motion: Option<String>,
     /// Symmetry-breaking roll moment, standard deviation as a static heel, degrees.
     pub roll_disturbance_deg: Option<f64>,
     /// Study folder, relative to the study file.
@@ -270,6 +273,8 @@ pub struct StudyConfig {
     pub memory_s: Option<f64>,
     /// Radiation memory model.
     pub memory_model: MemoryModel,
+    /// Equations of motion of every run.
+    pub equations_of_motion: EquationsOfMotion,
     /// Symmetry-breaking roll moment of each run, standard deviation as a static heel,
     /// rad (0: none), seeded with the run's seed.
     pub roll_disturbance_rad: f64,
@@ -415,6 +420,8 @@ impl RawStudy {
         )?;
         let froude_krylov = FroudeKrylovPath::from_key(&c, self.froude_krylov.as_deref())?;
         let memory_model = MemoryModel::from_key(&c, self.memory_model.as_deref())?;
+        let equations_of_motion =
+            EquationsOfMotion::from_key(&c, self.equations_of_motion.as_deref())?;
         let memory_s = match self.memory_s {
             Some(m) => Some(c.in_open_closed("memory_s", m, 0.0, 600.0, "s")?),
             None => None,
@@ -450,6 +457,7 @@ impl RawStudy {
             froude_krylov,
             memory_s,
             memory_model,
+            equations_of_motion,
             roll_disturbance_rad,
             output: self
                 .output

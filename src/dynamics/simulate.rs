@@ -5,8 +5,9 @@
 //! observer decides what to keep. A run ends early, cleanly, when the roll exceeds the
 //! capsize limit or the state stops being finite.
 
-use crate::dynamics::mass_matrix::MassMatrix;
+use crate::dynamics::mass_matrix::{EquationsOfMotion, MassMatrix};
 use crate::dynamics::rk4::Rk4;
+use crate::forces::seaway::ShipForces;
 use crate::forces::{Actuators, ForceModel};
 use crate::state::State;
 
@@ -50,6 +51,18 @@ pub struct Simulator<F> {
     pub rk4: Rk4,
     /// Roll beyond which the run is called a capsize, rad.
     pub capsize_roll_rad: f64,
+}
+
+impl Simulator<ShipForces> {
+    /// The same simulator with the equations of motion `equations`: the Coriolis terms
+    /// of the mass matrix and the parts of them taken out of the manoeuvring
+    /// derivatives, together ([`crate::dynamics::mass_matrix`]).
+    #[must_use]
+    pub fn with_equations_of_motion(mut self, equations: EquationsOfMotion) -> Self {
+        self.mass.equations = equations;
+        self.forces.set_equations_of_motion(equations);
+        self
+    }
 }
 
 impl<F: ForceModel> Simulator<F> {

@@ -3,10 +3,13 @@
 //! Linear part from non-dimensional derivatives (Clarke et al. 1983 normalisation,
 //! U = √(u² + v²)): Y = ½ρL²U Y′ᵥ v + ½ρL³U Y′ᵣ r, N = ½ρL³U N′ᵥ v + ½ρL⁴U N′ᵣ r.
 //! The derivatives are total captive-test values, which already contain the parts that
-//! the equations of motion produce through the added-mass Coriolis matrix C_A(ν)
-//! (−a₁₁ u r in sway, the Munk moment (a₁₁ − a₂₂) u v and −a₂₆ u r in yaw); those parts
+//! the equations of motion produce through their added-mass Coriolis terms; those parts
 //! are subtracted here so that the sum is the measured derivative and nothing is
-//! counted twice (Fossen 2011, §6.4).
+//! counted twice (Fossen 2011, §6.4). Which parts depends on the equations of motion
+//! ([`EquationsOfMotion`], [`crate::dynamics::mass_matrix`]): the seed's keep only
+//! −a₁₁ u r in sway (its (m + a₁₁)(p w − r u)), so only Y_r is corrected; the full
+//! C_A(ν) also gives the Munk moment (a₁₁ − a₂₂) u v and −a₂₆ u r in yaw, so N_v and
+//! N_r are corrected too.
 //!
 //! Non-linear part: cross-flow drag on strips along the hull,
 //! Y_cf = −½ρ Σ wᵢ Tᵢ C_D |v + xᵢ r| (v + xᵢ r), N_cf = −½ρ Σ wᵢ Tᵢ C_D |v + xᵢ r| (v + xᵢ r) xᵢ,
@@ -26,6 +29,7 @@
 use nalgebra::Vector6;
 
 use super::Force6;
+use crate::config::options::EquationsOfMotion;
 
 /// Non-dimensional linear manoeuvring derivatives (Clarke normalisation).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -87,6 +91,8 @@ pub struct ManoeuvringHull {
     pub a22_kg: f64,
     /// Sway–yaw added mass a₂₆ = a₆₂, kg·m.
     pub a26_kg_m: f64,
+    /// The equations of motion whose added-mass Coriolis parts are subtracted.
+    pub equations: EquationsOfMotion,
 }
 
 impl ManoeuvringHull {
@@ -98,11 +104,18 @@ impl ManoeuvringHull {
         let l = self.lpp_m;
         let half_rho = 0.5 * self.rho_kg_m3;
         let d = &self.derivatives;
-        // Linear derivatives minus what C_A(ν) already supplies (see module docs).
+        // Linear derivatives minus what the equations of motion already supply (see
+        // module docs).
+        let (nv_part, nr_part) = match self.equations {
+            EquationsOfMotion::Seed => (0.0, 0.0),
+            EquationsOfMotion::FullAddedMassCoriolis => {
+                ((self.a22_kg - self.a11_kg) * u, self.a26_kg_m * u)
+            }
+        };
         let yv = half_rho * l * l * speed * d.yv;
         let yr = half_rho * l.powi(3) * speed * d.yr + self.a11_kg * u;
-        let nv = half_rho * l.powi(3) * speed * d.nv + (self.a22_kg - self.a11_kg) * u;
-        let nr = half_rho * l.powi(4) * speed * d.nr + self.a26_kg_m * u;
+        let nv = half_rho * l.powi(3) * speed * d.nv + nv_part;
+        let nr = half_rho * l.powi(4) * speed * d.nr + nr_part;
         let mut y = yv * v + yr * r;
         let mut n = nv * v + nr * r;
         let mut y_cf = 0.0;
@@ -127,9 +140,9 @@ impl ManoeuvringHull {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dynamics::mass_matrix::added_mass_coriolis_force;
+    use crate::dynamics::mass_matrix::MassMatrix;
     use approx::assert_relative_eq;
-    use nalgebra::{Matrix6, Vector6};
+    use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
 
     #[test]
     fn val_clarke_regression_by_hand() {
@@ -145,10 +158,11 @@ mod tests {
         assert!(d.yv < 0.0 && d.nv < 0.0 && d.nr < 0.0);
     }
 
+    /// Hull force + the equations' Coriolis–centripetal force, less the rigid-body
+    /// −m u r, linearised about straight motion at u, must equal the total derivatives
+    /// for either form of the equations: differentiate numerically in v and r.
     #[test]
     fn inv_ca_correction_restores_total_linear_derivatives() {
-        // Hull force + added-mass Coriolis force, linearised about straight motion at u,
-        // must equal the total derivatives: differentiate numerically in v and r.
         let (a11, a22, a26) = (8.0e5, 1.2e7, -3.0e7);
         let mut a = Matrix6::zeros();
         a[(0, 0)] = a11;
@@ -159,33 +173,49 @@ mod tests {
         a[(3, 3)] = 3.0e8;
         a[(4, 4)] = 1.0e10;
         a[(5, 5)] = 1.6e10;
-        let hull = ManoeuvringHull {
-            derivatives: LinearDerivatives::clarke(158.0, 25.0, 6.1, 0.571),
-            lpp_m: 158.0,
-            rho_kg_m3: 1025.0,
-            cross_flow_cd: 0.0,
-            strips: vec![],
-            side_force_z_m: 7.0,
-            a11_kg: a11,
-            a22_kg: a22,
-            a26_kg_m: a26,
-        };
-        let u = 8.0;
-        let total =
-            |nu: Vector6<f64>| hull.force(&nu).to_vector() + added_mass_coriolis_force(&a, &nu);
-        let h = 1e-5;
-        let dv = (total(Vector6::new(u, h, 0., 0., 0., 0.))
-            - total(Vector6::new(u, -h, 0., 0., 0., 0.)))
-            / (2.0 * h);
-        let dr = (total(Vector6::new(u, 0., 0., 0., 0., h))
-            - total(Vector6::new(u, 0., 0., 0., 0., -h)))
-            / (2.0 * h);
-        let q = 0.5 * 1025.0 * u;
-        let d = hull.derivatives;
-        let l: f64 = 158.0;
-        assert_relative_eq!(dv[1], q * l * l * d.yv, max_relative = 1e-6);
-        assert_relative_eq!(dr[1], q * l.powi(3) * d.yr, max_relative = 1e-6);
-        assert_relative_eq!(dv[5], q * l.powi(3) * d.nv, max_relative = 1e-6);
-        assert_relative_eq!(dr[5], q * l.powi(4) * d.nr, max_relative = 1e-6);
+        let (mass, inertia) = (
+            1.41e7,
+            Matrix3::from_diagonal(&Vector3::new(2e9, 2e10, 2e10)),
+        );
+        for equations in [
+            EquationsOfMotion::Seed,
+            EquationsOfMotion::FullAddedMassCoriolis,
+        ] {
+            let m = MassMatrix::new(mass, inertia, a)
+                .unwrap()
+                .with_equations(equations);
+            let hull = ManoeuvringHull {
+                derivatives: LinearDerivatives::clarke(158.0, 25.0, 6.1, 0.571),
+                lpp_m: 158.0,
+                rho_kg_m3: 1025.0,
+                cross_flow_cd: 0.0,
+                strips: vec![],
+                side_force_z_m: 7.0,
+                a11_kg: a11,
+                a22_kg: a22,
+                a26_kg_m: a26,
+                equations,
+            };
+            let u = 8.0;
+            let total = |nu: Vector6<f64>| {
+                let mut rigid = Vector6::zeros();
+                rigid[1] = -mass * nu[0] * nu[5];
+                hull.force(&nu).to_vector() + m.coriolis_force(&nu) - rigid
+            };
+            let h = 1e-5;
+            let dv = (total(Vector6::new(u, h, 0., 0., 0., 0.))
+                - total(Vector6::new(u, -h, 0., 0., 0., 0.)))
+                / (2.0 * h);
+            let dr = (total(Vector6::new(u, 0., 0., 0., 0., h))
+                - total(Vector6::new(u, 0., 0., 0., 0., -h)))
+                / (2.0 * h);
+            let q = 0.5 * 1025.0 * u;
+            let d = hull.derivatives;
+            let l: f64 = 158.0;
+            assert_relative_eq!(dv[1], q * l * l * d.yv, max_relative = 1e-6);
+            assert_relative_eq!(dr[1], q * l.powi(3) * d.yr, max_relative = 1e-6);
+            assert_relative_eq!(dv[5], q * l.powi(3) * d.nv, max_relative = 1e-6);
+            assert_relative_eq!(dr[5], q * l.powi(4) * d.nr, max_relative = 1e-6);
+        }
     }
 }

@@ -76,6 +76,7 @@ pub use crate::config::options::FroudeKrylovPath;
 /// at 0.1 % by 0.8 % (orders 8–14 per entry, 76 complex states for the RoPax).
 pub const STATE_SPACE_TOLERANCE: f64 = 0.1 * DEFAULT_TOLERANCE;
 use super::{Actuators, Force6, ForceModel};
+use crate::config::options::EquationsOfMotion;
 use crate::error::{HydroError, WaveForceError};
 use crate::hydro::coefficients::{ExcitationForces, RadiationCoefficients};
 use crate::hydro::retardation::RetardationKernels;
@@ -425,6 +426,17 @@ impl ShipForces {
         Self {
             calm,
             sea: Some(sea),
+        }
+    }
+}
+
+impl ShipForces {
+    /// Subtract from the manoeuvring derivatives the added-mass Coriolis parts of the
+    /// equations of motion `equations` ([`super::manoeuvring`]); the mass matrix must
+    /// use the same ([`crate::dynamics::simulate::Simulator::with_equations_of_motion`]).
+    pub fn set_equations_of_motion(&mut self, equations: EquationsOfMotion) {
+        if let Some(m) = &mut self.calm.manoeuvring {
+            m.equations = equations;
         }
     }
 }

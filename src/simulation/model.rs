@@ -203,7 +203,8 @@ impl SpeedModel {
                 forces,
                 rk4,
                 capsize_roll_rad: config.capsize_roll_rad,
-            },
+            }
+            .with_equations_of_motion(config.equations_of_motion),
             seaway: Some(SeawaySetup {
                 model: self.model.clone(),
                 waves,

@@ -94,7 +94,8 @@ impl Simulation {
                         forces: ShipForces::calm(ship.forces.clone()),
                         rk4,
                         capsize_roll_rad: config.capsize_roll_rad,
-                    },
+                    }
+                    .with_equations_of_motion(config.equations_of_motion),
                     config,
                     ship,
                     propeller_rps,

@@ -76,6 +76,7 @@ pub fn template(study: &StudyConfig, ship: &ShipConfig, speed_kn: f64) -> Simula
             // Each run sets its own (`one_run`).
             roll_disturbance_seed: 0,
         }),
+        equations_of_motion: study.equations_of_motion,
     }
 }
 
