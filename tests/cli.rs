@@ -829,7 +829,7 @@ fn err_bad_wave_model_keys_name_the_key_and_range() {
             "froude_krylov = \"exact\"\n",
             vec![
                 "key `froude_krylov` = \"exact\"",
-                "\"sectional\" or \"panel\"",
+                "\"sectional\", \"panel\" or \"linear\"",
             ],
         ),
         (

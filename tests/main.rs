@@ -6,6 +6,7 @@ mod common;
 mod froude_krylov;
 mod hydrodynamics;
 mod invariants;
+mod linear_irregular;
 mod malformed;
 mod mirror_symmetry;
 mod parametric_roll;

@@ -43,6 +43,10 @@ pub enum FroudeKrylovPath {
     Sectional,
     /// The exact panel integration (the reference; slow).
     Panel,
+    /// Linear Froude–Krylov (the excitation table's, on the mean wetted hull) and
+    /// linear hydrostatic restoring: the frequency-domain-consistent reference model,
+    /// not the seed paper's ([`crate::forces::froude_krylov::linear`]).
+    Linear,
 }
 
 impl MemoryStages {
@@ -84,7 +88,7 @@ impl MemoryModel {
 }
 
 impl FroudeKrylovPath {
-    /// The key `froude_krylov`: `"sectional"` (the default) or `"panel"`.
+    /// The key `froude_krylov`: `"sectional"` (the default), `"panel"` or `"linear"`.
     ///
     /// # Errors
     /// [`ConfigError::OutOfRange`] for any other name.
@@ -92,10 +96,11 @@ impl FroudeKrylovPath {
         match name {
             None | Some("sectional") => Ok(Self::Sectional),
             Some("panel") => Ok(Self::Panel),
+            Some("linear") => Ok(Self::Linear),
             Some(other) => Err(c.error(
                 "froude_krylov",
                 format!("\"{other}\""),
-                "\"sectional\" or \"panel\"",
+                "\"sectional\", \"panel\" or \"linear\"",
             )),
         }
     }

@@ -58,6 +58,7 @@ use nalgebra::{Matrix6, Vector3};
 use super::calm_water::CalmWaterForces;
 use super::diffraction::{DiffractionError, DiffractionForce};
 use super::disturbance::RollDisturbance;
+use super::froude_krylov::linear::{LinearFroudeKrylov, LinearWaves};
 use super::froude_krylov::panel::{PanelFroudeKrylov, PanelOptions};
 use super::froude_krylov::sectional::{SectionalFroudeKrylov, SectionalWaves};
 use super::froude_krylov::{PreparedWaves, WaveForce, WettedHull};
@@ -111,6 +112,8 @@ pub enum FroudeKrylovModel {
     Sectional(Arc<SectionalFroudeKrylov>),
     /// The panel path.
     Panel(Arc<PanelFroudeKrylov>),
+    /// The linear reference model ([`super::froude_krylov::linear`]).
+    Linear(Arc<LinearFroudeKrylov>),
 }
 
 /// The Froude–Krylov model of one run with its prepared waves.
@@ -118,6 +121,7 @@ pub enum FroudeKrylovModel {
 enum FroudeKrylovRun {
     Sectional(Arc<SectionalFroudeKrylov>, SectionalWaves),
     Panel(Arc<PanelFroudeKrylov>, PreparedWaves),
+    Linear(Arc<LinearFroudeKrylov>, LinearWaves),
 }
 
 impl FroudeKrylovRun {
@@ -125,6 +129,7 @@ impl FroudeKrylovRun {
         match self {
             Self::Sectional(model, waves) => model.force_in_scaled(state, waves, t_s, wave_scale),
             Self::Panel(model, waves) => model.force_in_scaled(state, waves, t_s, wave_scale),
+            Self::Linear(model, waves) => model.force_in_scaled(state, waves, t_s, wave_scale),
         }
     }
 }
@@ -213,11 +218,17 @@ pub fn seakeeping_kernels_of(kernels: &RetardationKernels, dofs: &[usize]) -> Re
 }
 
 impl FroudeKrylovModel {
-    /// Build the chosen path for `hull` (the panel path with its default panels).
+    /// Build the chosen path for `hull` (the panel path with its default panels; the
+    /// linear model with the Froude–Krylov part of `excitation`).
     ///
     /// # Errors
-    /// [`WaveForceError`] from the panel mesh.
-    pub fn new(hull: &WettedHull, path: FroudeKrylovPath) -> Result<Self, WaveForceError> {
+    /// [`WaveForceError`] from the panel mesh, or excitation data without a separate
+    /// Froude–Krylov part for the linear model.
+    pub fn new(
+        hull: &WettedHull,
+        path: FroudeKrylovPath,
+        excitation: &ExcitationForces,
+    ) -> Result<Self, WaveForceError> {
         Ok(match path {
             FroudeKrylovPath::Sectional => {
                 Self::Sectional(Arc::new(SectionalFroudeKrylov::new(hull)))
@@ -226,6 +237,9 @@ impl FroudeKrylovModel {
                 hull,
                 PanelOptions::default(),
             )?)),
+            FroudeKrylovPath::Linear => {
+                Self::Linear(Arc::new(LinearFroudeKrylov::new(hull, excitation)?))
+            }
         })
     }
 
@@ -233,6 +247,7 @@ impl FroudeKrylovModel {
         Ok(match self {
             Self::Sectional(m) => FroudeKrylovRun::Sectional(m.clone(), m.prepare_waves(waves)?),
             Self::Panel(m) => FroudeKrylovRun::Panel(m.clone(), m.prepare_waves(waves)?),
+            Self::Linear(m) => FroudeKrylovRun::Linear(m.clone(), m.prepare(waves)?),
         })
     }
 }

@@ -10,6 +10,7 @@ pub mod estimate;
 pub mod frank;
 pub mod green2d;
 pub mod import;
+pub mod linear_response;
 pub mod rao;
 pub mod retardation;
 pub mod source;

@@ -35,11 +35,13 @@
 //! ([`crate`], "One run in waves").
 
 mod error;
+mod linear;
 mod model;
 mod run;
 mod summary;
 
 pub use error::SimulationError;
+pub use linear::LinearCheck;
 pub use model::{SetupPhase, SpeedModel, seaway_model};
 pub use run::{Outcome, SeawaySetup, Simulation};
 pub use summary::{EquilibriumSummary, SMALL_ROLL_AMPLITUDE_RAD, SeaSummary, Summary};

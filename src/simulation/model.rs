@@ -290,7 +290,7 @@ fn seaway_model_timed(
     };
     let excitation = mirrored.unwrap_or(excitation);
     let wetted = ship.wetted_hull().map_err(|e| runtime("wetted hull", &e))?;
-    let froude_krylov = FroudeKrylovModel::new(&wetted, sc.froude_krylov)
+    let froude_krylov = FroudeKrylovModel::new(&wetted, sc.froude_krylov, &excitation)
         .map_err(|e| runtime("Froude–Krylov model", &e))?;
     clock.done("mass matrix and Froude–Krylov sections")?;
     let mut model = SeawayModel {

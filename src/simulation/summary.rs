@@ -163,6 +163,7 @@ fn sea_summary(p: &Simulation, sw: &SeawaySetup, rec: &Recording) -> SeaSummary 
         seed,
         froude_krylov: match sc.map(|s| s.froude_krylov) {
             Some(crate::forces::seaway::FroudeKrylovPath::Panel) => "panel",
+            Some(crate::forces::seaway::FroudeKrylovPath::Linear) => "linear",
             _ => "sectional",
         }
         .to_string(),

@@ -23,6 +23,7 @@ pub mod manoeuvre;
 pub mod roll;
 pub mod sectors;
 mod series;
+pub mod spectral;
 
 pub use manoeuvre::{
     DecayCycle, DecayMetrics, MIN_STEADY_ARC_RAD, TurningMetrics, ZigzagMetrics, decay_metrics,

@@ -36,6 +36,11 @@
 //!   tabulated per run (its module docs state the method and its assumptions). It costs
 //!   a small multiple of one phasor per wave component per station.
 //!
+//! Beside them, not the paper's model: [`linear::LinearFroudeKrylov`], the linear
+//! incident-pressure force of the excitation table on the mean hull with linear
+//! hydrostatic restoring (key `froude_krylov = "linear"`), the frequency-domain-consistent
+//! reference that separates the non-linearity of the two paths above.
+//!
 //! ## References
 //! - J. Matusiak, "On certain types of ship response disclosed by the two-stage approach
 //!   to ship dynamics", Archives of Civil and Mechanical Engineering VII (4), 2007,
@@ -45,6 +50,7 @@
 //! - J. N. Newman, *Marine Hydrodynamics*, MIT Press 1977, §6.17 (the Froude–Krylov
 //!   force), §6.16 (Airy waves, pressure).
 
+pub mod linear;
 pub mod panel;
 pub mod sectional;
 

@@ -1,0 +1,191 @@
+//! The frequency-domain linear model of a run in waves, from the run's own data: the
+//! reference of the time domain in small seas ([`crate::hydro::linear_response`],
+//! tests/linear_irregular.rs, docs/linear-check.md).
+
+use super::error::SimulationError;
+use super::run::Simulation;
+use crate::forces::froude_krylov::linear::hydrostatic_stiffness;
+use crate::forces::seaway::radiating_dofs;
+use crate::hydro::linear_response::LinearSeakeeping;
+
+impl Simulation {
+    /// The linear seakeeping model of this run ([`LinearSeakeeping`]), from what the
+    /// time domain uses: the rigid-body mass M_RB = M − A and the added mass A of its
+    /// mass matrix, the radiation coefficients and radiating DOFs of its wave model, its
+    /// excitation table (Froude–Krylov + diffraction, at the run's approach speed), the
+    /// linear damping of its calm-water forces in waves (roll 2ζω_φ(I_x + a₄₄); the
+    /// heave and pitch stand-ins are off in waves) and the Jacobian of its calm-water
+    /// hydrostatics at the equilibrium as the restoring.
+    ///
+    /// # Errors
+    /// [`SimulationError::Run`] for a run without waves.
+    pub fn linear_seakeeping(&self) -> Result<LinearSeakeeping, SimulationError> {
+        let Some(sw) = &self.seaway else {
+            return Err(SimulationError::Run {
+                path: self.config.path.clone(),
+                message: "the linear model needs a run in waves".to_string(),
+            });
+        };
+        let mass = &self.simulator.mass;
+        let calm = &self.simulator.forces.calm;
+        let mut viscous = nalgebra::Matrix6::zeros();
+        viscous[(2, 2)] = calm.damping.heave_linear_n_s_m;
+        viscous[(3, 3)] = calm.damping.roll_linear_n_m_s;
+        viscous[(4, 4)] = calm.damping.pitch_linear_n_m_s;
+        Ok(LinearSeakeeping {
+            mass_rb: mass.total - mass.added,
+            added_mass: mass.added,
+            radiating_dofs: radiating_dofs(&sw.model.radiation).to_vec(),
+            radiation: (*sw.model.radiation).clone(),
+            excitation: (*sw.model.excitation).clone(),
+            viscous_damping: viscous,
+            stiffness: hydrostatic_stiffness(
+                &calm.hydrostatic,
+                self.ship.equilibrium.z_g_m,
+                self.ship.equilibrium.pitch_rad,
+            ),
+            g_m_s2: calm.hydrostatic.g_m_s2(),
+        })
+    }
+}
+
+/// A run's roll compared with its frequency-domain linear estimate
+/// ([`Simulation::linear_check`]). Angles in degrees, shares as fractions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearCheck {
+    /// Time-domain roll standard deviation over the record after the transient, deg.
+    pub roll_std_deg: f64,
+    /// The linear estimate for the run's own realisation (Σ a_j²/2 |Ξ₄|²), deg.
+    pub linear_roll_std_deg: f64,
+    /// The linear estimate for the spectrum over the realisation's band (the mean over
+    /// seeds), deg.
+    pub linear_roll_std_mean_deg: f64,
+    /// Share of the time-domain roll variance within ±`band` of ω_φ (periodogram,
+    /// [`crate::stats::spectral::band_variance_share`]).
+    pub roll_share_near_resonance: f64,
+    /// The same share of the linear estimate for the realisation.
+    pub linear_roll_share_near_resonance: f64,
+    /// Share of the realisation's elevation variance met within ±`band` of ω_φ.
+    pub wave_share_near_resonance: f64,
+    /// Time-domain sway velocity standard deviation, m/s, and its linear estimate.
+    pub sway_velocity_std_m_s: [f64; 2],
+    /// Time-domain heave standard deviation, m, and its linear estimate.
+    pub heave_std_m: [f64; 2],
+    /// The natural roll frequency ω_φ = 2π/T_φ of the mass matrix in waves, rad/s.
+    pub roll_frequency_rad_s: f64,
+    /// Mean and range of the relative heading μ over the record, deg.
+    pub heading_deg: [f64; 3],
+    /// Mean speed through the water over the record, m/s.
+    pub speed_m_s: f64,
+}
+
+impl Simulation {
+    /// Compare the recorded roll of `outcome` (this run's) after `transient_s` seconds
+    /// with the linear estimate ([`Simulation::linear_seakeeping`]) at the run's approach
+    /// speed and its mean relative heading over the record; the shares are within
+    /// ±`band_fraction` of ω_φ.
+    ///
+    /// # Errors
+    /// [`SimulationError::Run`] for a run without an irregular sea, a record shorter than
+    /// four samples after the transient, or a linear model that cannot be solved.
+    pub fn linear_check(
+        &self,
+        outcome: &super::Outcome,
+        transient_s: f64,
+        band_fraction: f64,
+    ) -> Result<LinearCheck, SimulationError> {
+        use crate::config::sea::SeaState;
+        use crate::hydro::linear_response::SeaComponents;
+        let fail = |message: String| SimulationError::Run {
+            path: self.config.path.clone(),
+            message,
+        };
+        let linear = self.linear_seakeeping()?;
+        let (Some(sw), Some(sc)) = (&self.seaway, &self.config.seaway) else {
+            return Err(fail("the linear check needs a run in waves".into()));
+        };
+        let SeaState::Irregular { spectrum, .. } = &sc.sea else {
+            return Err(fail("the linear check needs an irregular sea".into()));
+        };
+        let rec = &outcome.recording;
+        let from = rec.t_s.partition_point(|&t| t < transient_s);
+        let n = rec.t_s.len().saturating_sub(from);
+        if n < 4 {
+            return Err(fail(format!(
+                "the record has {n} samples after {transient_s} s: need at least 4"
+            )));
+        }
+        let dt = (rec.t_s[rec.t_s.len() - 1] - rec.t_s[from]) / (n - 1) as f64;
+        let series =
+            |f: &dyn Fn(usize) -> f64| -> Vec<f64> { (from..rec.t_s.len()).map(f).collect() };
+        let std = |x: &[f64]| {
+            let m = x.iter().sum::<f64>() / x.len() as f64;
+            (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / x.len() as f64).sqrt()
+        };
+        let roll = series(&|i| rec.eta[i][3]);
+        let sway_velocity = series(&|i| rec.nu[i][1]);
+        let heave = series(&|i| rec.eta[i][2]);
+        // The relative heading about its mean (unwrapped around the first sample).
+        let mu0 = rec.mu_rad[from];
+        let mu = series(&|i| {
+            mu0 + (rec.mu_rad[i] - mu0 + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI
+        });
+        let mu_mean = mu.iter().sum::<f64>() / n as f64;
+        let (mu_lo, mu_hi) = mu
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        let speed = series(&|i| rec.nu[i][0].hypot(rec.nu[i][1]));
+        let speed_mean = speed.iter().sum::<f64>() / n as f64;
+        let omega_roll = std::f64::consts::TAU / sw.natural_roll_period_s;
+        let u = self.config.speed_m_s;
+        let solve = |sea: &SeaComponents| {
+            linear
+                .response(sea, u, mu_mean)
+                .map_err(|e| fail(format!("linear response: {e}")))
+        };
+        let own = solve(&SeaComponents::from_realisation(&sw.waves))?;
+        let (lo, hi) = (
+            sw.waves
+                .omega_rad_s
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min),
+            sw.waves.omega_rad_s.iter().copied().fold(0.0, f64::max),
+        );
+        let mean = solve(
+            &SeaComponents::from_spectrum(spectrum, lo, hi, 20_001)
+                .map_err(|e| fail(e.to_string()))?,
+        )?;
+        let share = crate::stats::spectral::band_variance_share(
+            &roll,
+            dt,
+            (1.0 - band_fraction) * omega_roll,
+            (1.0 + band_fraction) * omega_roll,
+        )
+        .unwrap_or(f64::NAN);
+        // Sway velocity of the linear model: |iω_e Ξ₂|.
+        let sway_velocity_linear = own
+            .encounter_rad_s
+            .iter()
+            .zip(&own.variance)
+            .map(|(w, v)| w * w * v[1])
+            .sum::<f64>()
+            .sqrt();
+        Ok(LinearCheck {
+            roll_std_deg: std(&roll).to_degrees(),
+            linear_roll_std_deg: own.std_of(3).to_degrees(),
+            linear_roll_std_mean_deg: mean.std_of(3).to_degrees(),
+            roll_share_near_resonance: share,
+            linear_roll_share_near_resonance: own.share_near(3, omega_roll, band_fraction),
+            wave_share_near_resonance: own.wave_share_near(omega_roll, band_fraction),
+            sway_velocity_std_m_s: [std(&sway_velocity), sway_velocity_linear],
+            heave_std_m: [std(&heave), own.std_of(2)],
+            roll_frequency_rad_s: omega_roll,
+            heading_deg: [mu_mean.to_degrees(), mu_lo.to_degrees(), mu_hi.to_degrees()],
+            speed_m_s: speed_mean,
+        })
+    }
+}

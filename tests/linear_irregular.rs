@@ -1,0 +1,217 @@
+//! The roll of the RoPax in small irregular seas against the frequency-domain linear
+//! estimate from the engine's own coefficients and excitation
+//! ([`rollrisk::hydro::linear_response`], [`Simulation::linear_check`]; issue 21,
+//! docs/linear-check.md).
+//!
+//! Long-crested JONSWAP (γ 3.3, 150 components) seas, the ship heading north; zero speed
+//! a free ship, forward speed course keeping. Beam seas μ = 90° (waves travelling to
+//! starboard) and stern-quartering seas μ = 45° (waves from the port quarter,
+//! docs/CONVENTIONS.md §Frames). The time-domain roll std over a record after a 200 s
+//! transient is compared, seed by seed, with the linear estimate for the same
+//! realisation, Σ_j a_j²/2 |Ξ₄(ω_j, μ)|² (so the seed-to-seed scatter of the sea itself
+//! drops out and what remains is the record's finite length and what the time domain
+//! adds to the linear model), and the share of the roll variance within ±10 % of ω_φ
+//! (periodogram of the record) with the linear model's share.
+//!
+//! How close a finite record can come: the record's variance of a sum of fixed-amplitude
+//! components converges to Σ a_j²/2 |Ξ|² with cross terms of relative size
+//! ~ 1/(Δω_jk T) between components closer than the response's bandwidth; for the
+//! lightly damped roll (half-power half-width ζω_φ ≈ 0.017 rad/s, a few components of
+//! the 150 within it) the variance of a record of length T scatters by about
+//! 1/√(ζ ω_φ T) (Bendat & Piersol, *Random Data*, 4th ed., Wiley 2010, §8.2: ε² = 1/(B_e T)
+//! with the noise bandwidth B_e = π ζ ω_φ/… of order ζω_φ): 17 % at 2000 s, i.e. 9 % on
+//! the std, when all the roll is resonant; less when the wave-frequency part dominates.
+//! The 15 % of the issue is then a per-seed bound with room for this scatter only at
+//! T ≥ 2000 s, and the mean over the seeds must be closer.
+
+use crate::common::prepare_inline;
+use rollrisk::simulation::{LinearCheck, Simulation};
+
+/// Run time before the record, s: about three roll decay times 1/(ζ ω_φ) = 60 s
+/// (ζ 0.05, ω_φ 0.33 rad/s), so the start leaves e^{-3} of its amplitude.
+const TRANSIENT_S: f64 = 200.0;
+/// Half-width of the band around ω_φ, as a fraction.
+const BAND: f64 = 0.10;
+/// The issue's bound on |σ_TD/σ_linear − 1| per seed.
+const TOLERANCE: f64 = 0.15;
+
+/// One run: sea, heading, speed, model.
+#[derive(Clone, Copy, Debug)]
+struct Case {
+    froude_krylov: &'static str,
+    speed_kn: f64,
+    mu_deg: f64,
+    hs_m: f64,
+    t1_s: f64,
+    seed: u64,
+    record_s: f64,
+}
+
+fn prepare(case: &Case) -> Simulation {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let manoeuvre = if case.speed_kn > 0.0 {
+        format!(
+            "type = \"course_keeping\"\nspeed_kn = {}\ncourse_deg = 0.0",
+            case.speed_kn
+        )
+    } else {
+        "type = \"free\"".to_string()
+    };
+    prepare_inline(
+        dir.path(),
+        &format!(
+            "duration_s = {}\ndt_s = 0.05\noutput_interval_s = 0.5\nfroude_krylov = \"{}\"\n\
+             [manoeuvre]\n{manoeuvre}\n[waves]\nspectrum = \"jonswap\"\nhs_m = {}\n\
+             t1_s = {}\ngamma = 3.3\ndirection_deg = {}\ncomponents = 150\nseed = {}\n",
+            TRANSIENT_S + case.record_s,
+            case.froude_krylov,
+            case.hs_m,
+            case.t1_s,
+            case.mu_deg,
+            case.seed
+        ),
+    )
+}
+
+/// Run `case` and compare it with the linear estimate.
+fn check(case: &Case) -> LinearCheck {
+    let sim = prepare(case);
+    let outcome = sim.run_to_end();
+    assert_eq!(
+        outcome.end,
+        rollrisk::dynamics::simulate::RunEnd::Completed,
+        "{case:?}"
+    );
+    let c = sim
+        .linear_check(&outcome, TRANSIENT_S, BAND)
+        .expect("linear check");
+    eprintln!(
+        "{} {:4.1} kn μ {:3.0}° Hs {:.1} T1 {:4.1} seed {}: roll std {:.3}° vs linear {:.3}° \
+         (×{:.3}; spectrum {:.3}°), near ω_φ {:.1} % vs {:.1} % (waves {:.2} %), \
+         μ {:.1}° [{:.1}, {:.1}]",
+        case.froude_krylov,
+        case.speed_kn,
+        case.mu_deg,
+        case.hs_m,
+        case.t1_s,
+        case.seed,
+        c.roll_std_deg,
+        c.linear_roll_std_deg,
+        c.roll_std_deg / c.linear_roll_std_deg,
+        c.linear_roll_std_mean_deg,
+        100.0 * c.roll_share_near_resonance,
+        100.0 * c.linear_roll_share_near_resonance,
+        100.0 * c.wave_share_near_resonance,
+        c.heading_deg[0],
+        c.heading_deg[1],
+        c.heading_deg[2],
+    );
+    c
+}
+
+/// Run the cases on two threads (each run is deterministic, so the order does not
+/// matter).
+fn check_all(cases: &[Case]) -> Vec<LinearCheck> {
+    let mut out: Vec<Option<LinearCheck>> = vec![None; cases.len()];
+    std::thread::scope(|s| {
+        for (chunk_cases, chunk_out) in cases
+            .chunks(cases.len().div_ceil(2))
+            .zip(out.chunks_mut(cases.len().div_ceil(2)))
+        {
+            s.spawn(move || {
+                for (c, o) in chunk_cases.iter().zip(chunk_out.iter_mut()) {
+                    *o = Some(check(c));
+                }
+            });
+        }
+    });
+    out.into_iter().map(|c| c.expect("run")).collect()
+}
+
+/// The share of the roll variance near ω_φ agrees with the linear model's within the
+/// periodogram's resolution: the Hann main lobe ±2 bins (±4π/T = ±0.0063 rad/s at
+/// 2000 s) against a band of ±0.033 rad/s leaks at most about a fifth of what lies
+/// within 0.0063 rad/s of either edge, and the record's scatter adds its own; an
+/// absolute 0.1 is the bound used.
+const SHARE_TOLERANCE: f64 = 0.10;
+
+/// Assert the per-seed and mean ratios and shares of `results` for `cases`.
+fn assert_linear(cases: &[Case], results: &[LinearCheck]) {
+    let mut failures = Vec::new();
+    for (case, c) in cases.iter().zip(results) {
+        let ratio = c.roll_std_deg / c.linear_roll_std_deg;
+        if (ratio - 1.0).abs() > TOLERANCE {
+            failures.push(format!("{case:?}: roll std ratio {ratio:.3}"));
+        }
+        let d = c.roll_share_near_resonance - c.linear_roll_share_near_resonance;
+        if d.abs() > SHARE_TOLERANCE {
+            failures.push(format!(
+                "{case:?}: share near ω_φ {:.3} vs linear {:.3}",
+                c.roll_share_near_resonance, c.linear_roll_share_near_resonance
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The seeds of the release runs.
+const SEEDS: [u64; 3] = [1, 2, 3];
+
+/// The grid: zero speed and 16.5 kn, beam and stern-quartering seas, JONSWAP T1 5.9 s
+/// at Hs 1 m and 4.8 m, and T1 11 s at Hs 1 m (the spectrum then reaches ω_φ at zero
+/// speed, so roll is excited at resonance linearly), three seeds of 2000 s.
+fn grid(froude_krylov: &'static str) -> Vec<Case> {
+    let mut cases = Vec::new();
+    for speed_kn in [0.0, 16.5] {
+        for mu_deg in [90.0, 45.0] {
+            for (hs_m, t1_s) in [(1.0, 5.9), (4.8, 5.9), (1.0, 11.0)] {
+                for seed in SEEDS {
+                    cases.push(Case {
+                        froude_krylov,
+                        speed_kn,
+                        mu_deg,
+                        hs_m,
+                        t1_s,
+                        seed,
+                        record_s: 2000.0,
+                    });
+                }
+            }
+        }
+    }
+    cases
+}
+
+/// With the linear wave-force model (`froude_krylov = "linear"`: the excitation table's
+/// Froude–Krylov force and linear restoring) the time domain must reproduce the
+/// frequency domain within 15 % seed by seed, in every case of the grid.
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release: cargo test --release --test main linear_irregular"
+)]
+fn val_linear_irregular_roll_with_linear_wave_forces() {
+    let cases = grid("linear");
+    let results = check_all(&cases);
+    assert_linear(&cases, &results);
+}
+
+/// The short version for the debug suite: Hs 1 m beam seas at zero speed, linear wave
+/// forces, one seed, 1200 s. The bound: the record's scatter of the std is about
+/// 1/(2√(ζω_φ T)) = 11 % at 1200 s for all-resonant roll (module docs); in this sea
+/// most of the roll variance is at wave frequencies, where it converges much faster,
+/// so the issue's 15 % holds here too.
+#[test]
+fn val_linear_irregular_roll_short_record() {
+    let case = Case {
+        froude_krylov: "linear",
+        speed_kn: 0.0,
+        mu_deg: 90.0,
+        hs_m: 1.0,
+        t1_s: 5.9,
+        seed: 1,
+        record_s: 1200.0,
+    };
+    let c = check(&case);
+    assert_linear(&[case], &[c]);
+}
