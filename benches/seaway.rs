@@ -141,7 +141,7 @@ fn seaway(c: &mut Criterion) {
     };
     let stations = match &setup.model.froude_krylov {
         FroudeKrylovModel::Sectional(m) => m.station_counts().0,
-        FroudeKrylovModel::Panel(_) => 0,
+        FroudeKrylovModel::Panel(_) | FroudeKrylovModel::Linear(_) => 0,
     };
     let waves = &setup.waves;
     let n = waves.omega_rad_s.len();

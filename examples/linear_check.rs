@@ -8,7 +8,8 @@
 //! (0 following, 90 waves travelling to starboard); EXTRA further top-level keys of the
 //! simulation file, `;`-separated (e.g. `equations_of_motion = "seed"`). The ship heads
 //! north; zero speed is a free ship, a forward speed course keeping (PD autopilot).
-//! A transient of 200 s is run before the record.
+//! A transient of 200 s is run before the record. The environment variable
+//! `LINEAR_CHECK_SHIP` names another ship file (a variant of the RoPax).
 
 use std::path::Path;
 
@@ -36,7 +37,11 @@ fn main() -> anyhow::Result<()> {
         .collect::<Result<_, _>>()?;
     let record_s: f64 = args[6].parse()?;
     let extra = args.get(7).map_or(String::new(), |e| e.replace(';', "\n"));
-    let ship = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/ropax.toml");
+    // The ship file: the RoPax, or the file named by LINEAR_CHECK_SHIP (a variant).
+    let ship = std::env::var_os("LINEAR_CHECK_SHIP").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/ropax.toml"),
+        std::path::PathBuf::from,
+    );
     let manoeuvre = if speed_kn > 0.0 {
         format!("type = \"course_keeping\"\nspeed_kn = {speed_kn}\ncourse_deg = 0.0")
     } else {

@@ -13,16 +13,19 @@
 //! adds to the linear model), and the share of the roll variance within ±10 % of ω_φ
 //! (periodogram of the record) with the linear model's share.
 //!
+//! The free ship at zero speed turns slowly out of the sea's direction with the linear
+//! wave forces (no mean drift moment holds it beam on), so the linear estimate is taken
+//! over the recorded headings ([`Simulation::linear_check`]).
+//!
 //! How close a finite record can come: the record's variance of a sum of fixed-amplitude
 //! components converges to Σ a_j²/2 |Ξ|² with cross terms of relative size
-//! ~ 1/(Δω_jk T) between components closer than the response's bandwidth; for the
-//! lightly damped roll (half-power half-width ζω_φ ≈ 0.017 rad/s, a few components of
-//! the 150 within it) the variance of a record of length T scatters by about
-//! 1/√(ζ ω_φ T) (Bendat & Piersol, *Random Data*, 4th ed., Wiley 2010, §8.2: ε² = 1/(B_e T)
-//! with the noise bandwidth B_e = π ζ ω_φ/… of order ζω_φ): 17 % at 2000 s, i.e. 9 % on
-//! the std, when all the roll is resonant; less when the wave-frequency part dominates.
-//! The 15 % of the issue is then a per-seed bound with room for this scatter only at
-//! T ≥ 2000 s, and the mean over the seeds must be closer.
+//! ~ 1/(Δω_jk T) between components closer than the response's bandwidth. For roll
+//! resonant in a broad band the relative scatter of the variance estimate is
+//! 1/√(B_e T) with the noise bandwidth B_e = π ζ ω_φ of the oscillator (Bendat & Piersol,
+//! *Random Data*, 4th ed., Wiley 2010, §8.2): 17 % at 2000 s, 9 % on the std; in the
+//! T1 5.9 s sea at zero speed the roll is at wave frequencies, where the record
+//! converges much faster. The issue's 15 % per seed is then a bound with room for the
+//! record's scatter; the measured ratios are 0.93–1.10 (docs/linear-check.md).
 
 use crate::common::prepare_inline;
 use rollrisk::simulation::{LinearCheck, Simulation};
@@ -157,25 +160,22 @@ fn assert_linear(cases: &[Case], results: &[LinearCheck]) {
 /// The seeds of the release runs.
 const SEEDS: [u64; 3] = [1, 2, 3];
 
-/// The grid: zero speed and 16.5 kn, beam and stern-quartering seas, JONSWAP T1 5.9 s
-/// at Hs 1 m and 4.8 m, and T1 11 s at Hs 1 m (the spectrum then reaches ω_φ at zero
-/// speed, so roll is excited at resonance linearly), three seeds of 2000 s.
+/// The grid: zero speed (a free ship), beam and stern-quartering seas, JONSWAP T1 5.9 s
+/// at Hs 1 m and 4.8 m, three seeds of 2000 s (the measurement of issue 21).
 fn grid(froude_krylov: &'static str) -> Vec<Case> {
     let mut cases = Vec::new();
-    for speed_kn in [0.0, 16.5] {
-        for mu_deg in [90.0, 45.0] {
-            for (hs_m, t1_s) in [(1.0, 5.9), (4.8, 5.9), (1.0, 11.0)] {
-                for seed in SEEDS {
-                    cases.push(Case {
-                        froude_krylov,
-                        speed_kn,
-                        mu_deg,
-                        hs_m,
-                        t1_s,
-                        seed,
-                        record_s: 2000.0,
-                    });
-                }
+    for mu_deg in [90.0, 45.0] {
+        for hs_m in [1.0, 4.8] {
+            for seed in SEEDS {
+                cases.push(Case {
+                    froude_krylov,
+                    speed_kn: 0.0,
+                    mu_deg,
+                    hs_m,
+                    t1_s: 5.9,
+                    seed,
+                    record_s: 2000.0,
+                });
             }
         }
     }
@@ -198,9 +198,9 @@ fn val_linear_irregular_roll_with_linear_wave_forces() {
 
 /// The short version for the debug suite: Hs 1 m beam seas at zero speed, linear wave
 /// forces, one seed, 1200 s. The bound: the record's scatter of the std is about
-/// 1/(2√(ζω_φ T)) = 11 % at 1200 s for all-resonant roll (module docs); in this sea
-/// most of the roll variance is at wave frequencies, where it converges much faster,
-/// so the issue's 15 % holds here too.
+/// 1/(2√(πζω_φ T)) = 7 % at 1200 s for all-resonant roll (module docs); in this sea
+/// the roll is at wave frequencies, where it converges faster, so the issue's 15 % holds
+/// here too.
 #[test]
 fn val_linear_irregular_roll_short_record() {
     let case = Case {

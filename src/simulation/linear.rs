@@ -49,6 +49,25 @@ impl Simulation {
     }
 }
 
+/// Width of the heading bins of [`Simulation::linear_check`], degrees.
+pub const HEADING_BIN_DEG: f64 = 2.0;
+
+/// The recorded headings `mu_rad` (unwrapped) as bins of [`HEADING_BIN_DEG`]: the bin
+/// centre (the mean heading of its samples), rad, and its share of the samples.
+fn heading_bins(mu_rad: &[f64]) -> Vec<(f64, f64)> {
+    let width = HEADING_BIN_DEG.to_radians();
+    let mut bins: std::collections::BTreeMap<i64, (f64, usize)> = std::collections::BTreeMap::new();
+    for &m in mu_rad {
+        let e = bins.entry((m / width).floor() as i64).or_insert((0.0, 0));
+        e.0 += m;
+        e.1 += 1;
+    }
+    let n = mu_rad.len() as f64;
+    bins.values()
+        .map(|&(sum, count)| (sum / count as f64, count as f64 / n))
+        .collect()
+}
+
 /// A run's roll compared with its frequency-domain linear estimate
 /// ([`Simulation::linear_check`]). Angles in degrees, shares as fractions.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -82,8 +101,9 @@ pub struct LinearCheck {
 impl Simulation {
     /// Compare the recorded roll of `outcome` (this run's) after `transient_s` seconds
     /// with the linear estimate ([`Simulation::linear_seakeeping`]) at the run's approach
-    /// speed and its mean relative heading over the record; the shares are within
-    /// ±`band_fraction` of ω_φ.
+    /// speed over the recorded relative headings (the variances at each heading of
+    /// [`HEADING_BIN_DEG`] bins weighted by the time spent in the bin: a free ship at
+    /// zero speed turns slowly); the shares are within ±`band_fraction` of ω_φ.
     ///
     /// # Errors
     /// [`SimulationError::Run`] for a run without an irregular sea, a record shorter than
@@ -141,10 +161,30 @@ impl Simulation {
         let speed_mean = speed.iter().sum::<f64>() / n as f64;
         let omega_roll = std::f64::consts::TAU / sw.natural_roll_period_s;
         let u = self.config.speed_m_s;
-        let solve = |sea: &SeaComponents| {
-            linear
-                .response(sea, u, mu_mean)
-                .map_err(|e| fail(format!("linear response: {e}")))
+        // The linear estimate over the recorded headings: the response variance at each
+        // heading bin weighted by the time spent in it (quasi-static in μ, the free ship
+        // at zero speed turns slowly).
+        let bins = heading_bins(&mu);
+        let solve = |sea: &SeaComponents| -> Result<[f64; 5], SimulationError> {
+            let mut acc = [0.0; 5];
+            for &(mu_bin, weight) in &bins {
+                let r = linear
+                    .response(sea, u, mu_bin)
+                    .map_err(|e| fail(format!("linear response: {e}")))?;
+                let roll = r.variance_of(3);
+                let sway_velocity: f64 = r
+                    .encounter_rad_s
+                    .iter()
+                    .zip(&r.variance)
+                    .map(|(w, v)| w * w * v[1])
+                    .sum();
+                acc[0] += weight * roll;
+                acc[1] += weight * roll * r.share_near(3, omega_roll, band_fraction);
+                acc[2] += weight * r.wave_share_near(omega_roll, band_fraction);
+                acc[3] += weight * sway_velocity;
+                acc[4] += weight * r.variance_of(2);
+            }
+            Ok(acc)
         };
         let own = solve(&SeaComponents::from_realisation(&sw.waves))?;
         let (lo, hi) = (
@@ -156,7 +196,7 @@ impl Simulation {
             sw.waves.omega_rad_s.iter().copied().fold(0.0, f64::max),
         );
         let mean = solve(
-            &SeaComponents::from_spectrum(spectrum, lo, hi, 20_001)
+            &SeaComponents::from_spectrum(spectrum, lo, hi, 4001)
                 .map_err(|e| fail(e.to_string()))?,
         )?;
         let share = crate::stats::spectral::band_variance_share(
@@ -166,23 +206,15 @@ impl Simulation {
             (1.0 + band_fraction) * omega_roll,
         )
         .unwrap_or(f64::NAN);
-        // Sway velocity of the linear model: |iω_e Ξ₂|.
-        let sway_velocity_linear = own
-            .encounter_rad_s
-            .iter()
-            .zip(&own.variance)
-            .map(|(w, v)| w * w * v[1])
-            .sum::<f64>()
-            .sqrt();
         Ok(LinearCheck {
             roll_std_deg: std(&roll).to_degrees(),
-            linear_roll_std_deg: own.std_of(3).to_degrees(),
-            linear_roll_std_mean_deg: mean.std_of(3).to_degrees(),
+            linear_roll_std_deg: own[0].sqrt().to_degrees(),
+            linear_roll_std_mean_deg: mean[0].sqrt().to_degrees(),
             roll_share_near_resonance: share,
-            linear_roll_share_near_resonance: own.share_near(3, omega_roll, band_fraction),
-            wave_share_near_resonance: own.wave_share_near(omega_roll, band_fraction),
-            sway_velocity_std_m_s: [std(&sway_velocity), sway_velocity_linear],
-            heave_std_m: [std(&heave), own.std_of(2)],
+            linear_roll_share_near_resonance: if own[0] > 0.0 { own[1] / own[0] } else { 0.0 },
+            wave_share_near_resonance: own[2],
+            sway_velocity_std_m_s: [std(&sway_velocity), own[3].sqrt()],
+            heave_std_m: [std(&heave), own[4].sqrt()],
             roll_frequency_rad_s: omega_roll,
             heading_deg: [mu_mean.to_degrees(), mu_lo.to_degrees(), mu_hi.to_degrees()],
             speed_m_s: speed_mean,
