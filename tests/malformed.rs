@@ -622,3 +622,44 @@ fn err_a_sample_of_malformed_inputs_is_refused_cleanly() {
     assert!(sample.len() >= 10, "{}", sample.len());
     check(&sample);
 }
+
+/// The `[propulsion]` keys of the run and the study files: each bad value is refused
+/// cleanly, the message naming the file, the key and the allowed range.
+#[test]
+fn err_bad_propulsion_keys_are_refused_cleanly() {
+    let run = short_run();
+    let study = config_text("quickstart.toml");
+    let mut cases = Vec::new();
+    for (file, cmd, text) in [
+        ("run.toml", Cmd::Simulate, &run),
+        ("study.toml", Cmd::Run, &study),
+    ] {
+        for (table, key, allowed) in [
+            ("control = \"throttle\"", "propulsion.control", "\"speed\""),
+            (
+                "control = \"speed\"\nmax_rpm = -5.0",
+                "propulsion.max_rpm",
+                "(0, 1000] rpm",
+            ),
+            (
+                "control = \"speed\"\nrpm_rate_limit_rpm_s = 1e9",
+                "propulsion.rpm_rate_limit_rpm_s",
+                "(0, 100] rpm/s",
+            ),
+            (
+                "control = \"rpm\"\nmax_rpm = 150.0",
+                "propulsion.max_rpm",
+                "absent for control = \"rpm\"",
+            ),
+        ] {
+            cases.push(Case {
+                label: format!("{file}: [propulsion] {table}"),
+                cmd,
+                file,
+                content: Content::Text(format!("{text}\n[propulsion]\n{table}\n")),
+                needles: vec![file.into(), format!("`{key}`"), allowed.into()],
+            });
+        }
+    }
+    check(&cases);
+}

@@ -108,6 +108,8 @@ mod tests {
             capsize_time_s: if capsized { 300.0 } else { f64::NAN },
             diverged,
             max_lat_acc_m_s2: lat_acc,
+            mean_speed_kn: f64::NAN,
+            mean_rpm: f64::NAN,
             cpu_s: 1.0,
         }
     }

@@ -7,6 +7,7 @@
 
 pub mod check;
 pub mod options;
+pub mod propulsion;
 pub mod sea;
 pub mod ship;
 pub mod simulation;

@@ -9,6 +9,7 @@ use serde::Deserialize;
 
 use super::check::Checker;
 use super::options::{FroudeKrylovPath, MemoryModel, MemoryStages};
+use super::propulsion::{Propulsion, RawPropulsion};
 use super::sea::{RawWaves, SeaState};
 use super::ship::ShipConfig;
 use super::toml_file::{FileKind, parse_toml_as, read_config_input};
@@ -62,6 +63,8 @@ pub struct RawSimulation {
     pub capsize_roll_deg: Option<f64>,
     /// The manoeuvre.
     pub manoeuvre: RawManoeuvre,
+    /// How the propeller rate is set (default: the self-propulsion rate held).
+    pub propulsion: Option<RawPropulsion>,
     /// The sea (absent: the calm-water model without radiation memory).
     pub waves: Option<RawWaves>,
     /// Froude–Krylov path in waves: `"sectional"` (default) or `"panel"`.
@@ -198,6 +201,8 @@ pub struct SimulationConfig {
     pub manoeuvre_name: String,
     /// The sea and the wave-model options (`None`: calm-water model).
     pub seaway: Option<SeawayConfig>,
+    /// How the propeller rate is set (`[propulsion]`; default [`Propulsion::Rpm`]).
+    pub propulsion: Propulsion,
 }
 
 /// The longest run accepted, s (one week): a longer one is a typo.
@@ -223,7 +228,9 @@ impl SimulationConfig {
         let (manoeuvre, speed_kn, course_rad) =
             m.check(&c, timing.duration_s, ship.rudder_max_rad.to_degrees())?;
         let seaway = raw.seaway(&c, timing.dt_s, timing.duration_s)?;
+        let propulsion = RawPropulsion::check(raw.propulsion.as_ref(), &c, Propulsion::Rpm)?;
         Ok(Self {
+            propulsion,
             path: path.to_path_buf(),
             seaway,
             ship,

@@ -37,6 +37,10 @@
 //! side = "starboard"           # turning circle only (default "starboard")
 //! execute_s = 0.0              # turning circle: rudder execute after the ramp (default 0)
 //!
+//! [propulsion]
+//! control = "speed"            # or "rpm" (default "speed": a governor holds the
+//!                              # cell's speed; crate::config::propulsion)
+//!
 //! [imo]
 //! tolerance = 0.1              # relative tolerance of "TE ≈ TR" (default 0.1)
 //! dangerous_threshold_deg = 25 # sim_dangerous: P(max |roll| ≥ this) …
@@ -54,6 +58,7 @@ use serde::Deserialize;
 
 use super::check::Checker;
 use super::options::{FroudeKrylovPath, MemoryModel};
+use super::propulsion::{Propulsion, RawPropulsion};
 use super::sea::{RawWaves, SeaState};
 use super::toml_file::{FileKind, parse_toml_as, read_config_input};
 use crate::error::ConfigError;
@@ -172,6 +177,8 @@ pub struct RawStudy {
     pub manoeuvre: Option<RawStudyManoeuvre>,
     /// The IMO comparison.
     pub imo: Option<RawStudyImo>,
+    /// How the propeller rate is set (default: speed control).
+    pub propulsion: Option<RawPropulsion>,
 }
 
 /// The manoeuvre of every run of a study.
@@ -280,6 +287,8 @@ pub struct StudyConfig {
     pub manoeuvre: StudyManoeuvre,
     /// IMO comparison settings.
     pub imo: ImoSettings,
+    /// How the propeller rate of each run is set (default [`Propulsion::Speed`]).
+    pub propulsion: Propulsion,
 }
 
 impl StudyConfig {
@@ -432,7 +441,10 @@ impl RawStudy {
         let seas = self.seas(&c)?;
         let manoeuvre = self.manoeuvre(&c)?;
         let imo = self.imo(&c)?;
+        let propulsion =
+            RawPropulsion::check(self.propulsion.as_ref(), &c, Propulsion::speed_default())?;
         let config = StudyConfig {
+            propulsion,
             path: path.to_path_buf(),
             text: String::new(),
             base: base.to_path_buf(),

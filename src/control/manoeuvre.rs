@@ -7,9 +7,11 @@
 //! - course keeping: PD autopilot δ = −k_p (ψ − ψ_ref) − k_d r;
 //! - free and roll decay: rudder amidships.
 //!
-//! The propeller rate is constant, set once from the self-propulsion point.
+//! The propeller rate is held at the self-propulsion point, or set every step by the
+//! speed governor ([`crate::control::governor`], [`ManoeuvreController::with_governor`]).
 
 use crate::config::simulation::{Manoeuvre, Side};
+use crate::control::governor::SpeedGovernor;
 use crate::control::steering::SteeringGear;
 use crate::dynamics::simulate::Controller;
 use crate::forces::Actuators;
@@ -21,6 +23,8 @@ pub struct ManoeuvreController {
     manoeuvre: Manoeuvre,
     gear: SteeringGear,
     propeller_rps: f64,
+    /// The speed governor (`None`: `propeller_rps` held).
+    governor: Option<SpeedGovernor>,
     heading_ref_rad: f64,
     /// Current zig-zag rudder direction (+1 starboard, −1 port).
     zigzag_sign: f64,
@@ -43,9 +47,22 @@ impl ManoeuvreController {
             manoeuvre,
             gear,
             propeller_rps,
+            governor: None,
             heading_ref_rad,
             zigzag_sign,
         }
+    }
+
+    /// This controller with its propeller rate set by `governor` (`None`: held).
+    #[must_use]
+    pub fn with_governor(mut self, governor: Option<SpeedGovernor>) -> Self {
+        self.governor = governor;
+        self
+    }
+
+    /// The speed governor, if any (for a commanded speed changed within a run).
+    pub fn governor_mut(&mut self) -> Option<&mut SpeedGovernor> {
+        self.governor.as_mut()
     }
 
     fn command(&mut self, t_s: f64, state: &State) -> f64 {
@@ -87,9 +104,13 @@ impl ManoeuvreController {
 impl Controller for ManoeuvreController {
     fn actuators(&mut self, t_s: f64, dt_s: f64, state: &State) -> Actuators {
         let cmd = self.command(t_s, state);
+        let propeller_rps = match &mut self.governor {
+            Some(g) => g.rate(state.nu[0].hypot(state.nu[1]), dt_s),
+            None => self.propeller_rps,
+        };
         Actuators {
             rudder_rad: self.gear.follow(cmd, dt_s),
-            propeller_rps: self.propeller_rps,
+            propeller_rps,
         }
     }
 }

@@ -1,5 +1,6 @@
 //! Controllers: the steering gear, the manoeuvres that command it, and the propeller
-//! rate that holds the approach speed.
+//! rate: held at the self-propulsion point or set by the speed governor.
 
+pub mod governor;
 pub mod manoeuvre;
 pub mod steering;

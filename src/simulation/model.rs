@@ -197,7 +197,9 @@ impl SpeedModel {
             SeaState::Irregular { spectrum, .. } => spectrum.peak_frequency_rad_s(),
         };
         let forces = ShipForces::in_waves(ship.forces.clone(), sea, &self.mass.added);
+        let governor = super::run::speed_governor(&config, &ship, self.mass.total[(0, 0)]);
         Ok(Simulation {
+            governor,
             simulator: Simulator {
                 mass: self.mass.clone(),
                 forces,

@@ -6,7 +6,9 @@ use super::error::SimulationError;
 use super::model::SpeedModel;
 use super::summary::{Summary, summarise};
 use crate::cancel::CancelToken;
+use crate::config::propulsion::{DEFAULT_MAX_RATE_FACTOR, Propulsion};
 use crate::config::simulation::{Manoeuvre, SimulationConfig};
+use crate::control::governor::{RateLimits, SpeedGovernor};
 use crate::control::manoeuvre::ManoeuvreController;
 use crate::control::steering::SteeringGear;
 use crate::dynamics::record::Recording;
@@ -48,8 +50,11 @@ pub struct Simulation {
     pub ship: Ship,
     /// The simulator (mass matrix, forces, integrator), ready for one run.
     pub simulator: Simulator<ShipForces>,
-    /// Propeller rate held during the run, rev/s.
+    /// Propeller rate at the self-propulsion point of the approach speed, rev/s: held
+    /// over the run without a governor, the governor's start with one.
     pub propeller_rps: f64,
+    /// The speed governor of the run (`None`: `propeller_rps` held; [`speed_governor`]).
+    pub governor: Option<SpeedGovernor>,
     /// The wave model (`None`: calm-water model).
     pub seaway: Option<SeawaySetup>,
 }
@@ -88,7 +93,9 @@ impl Simulation {
             None => {
                 let rk4 = Rk4::new(config.dt_s, &config.path)?;
                 let propeller_rps = ship.self_propulsion_rps(config.speed_m_s);
+                let governor = speed_governor(&config, &ship, ship.mass_matrix.total[(0, 0)]);
                 Ok(Simulation {
+                    governor,
                     simulator: Simulator {
                         mass: ship.mass_matrix.clone(),
                         forces: ShipForces::calm(ship.forces.clone()),
@@ -134,7 +141,8 @@ impl Simulation {
             max_rate_rad_s: self.ship.rudder_rate_rad_s,
         };
         let mut controller =
-            ManoeuvreController::new(cfg.manoeuvre, gear, self.propeller_rps, cfg.course_rad);
+            ManoeuvreController::new(cfg.manoeuvre, gear, self.propeller_rps, cfg.course_rad)
+                .with_governor(self.governor);
         let initial_roll = match cfg.manoeuvre {
             Manoeuvre::RollDecay { initial_roll_rad } => initial_roll_rad,
             _ => 0.0,
@@ -176,6 +184,32 @@ impl Simulation {
             summary,
         }
     }
+}
+
+/// The speed governor of the run `config` of `ship` with the surge mass
+/// `surge_mass_kg` (the run's M₁₁): `None` for `control = "rpm"`, and for speed control
+/// where the ship cannot be governed (no speed, no propellers:
+/// [`SpeedGovernor::for_ship`]). Its largest rate is `max_rpm`, by default
+/// [`DEFAULT_MAX_RATE_FACTOR`] × the self-propulsion rate at the approach speed.
+#[must_use]
+pub fn speed_governor(
+    config: &SimulationConfig,
+    ship: &Ship,
+    surge_mass_kg: f64,
+) -> Option<SpeedGovernor> {
+    let Propulsion::Speed {
+        max_rpm,
+        rpm_rate_limit_rpm_s,
+    } = config.propulsion
+    else {
+        return None;
+    };
+    let self_propulsion_rps = ship.self_propulsion_rps(config.speed_m_s);
+    let limits = RateLimits {
+        max_rps: max_rpm.map_or(DEFAULT_MAX_RATE_FACTOR * self_propulsion_rps, |m| m / 60.0),
+        max_rate_rps_s: rpm_rate_limit_rpm_s / 60.0,
+    };
+    SpeedGovernor::for_ship(ship, config.speed_m_s, surge_mass_kg, limits)
 }
 
 /// What the time series records of the waves.

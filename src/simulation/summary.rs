@@ -48,6 +48,8 @@ pub struct Summary {
     pub approach_speed_kn: f64,
     /// Propeller rate from the self-propulsion point, rpm.
     pub propeller_rpm: f64,
+    /// How the rate was set and the speed and rate the ship made over the record.
+    pub propulsion: PropulsionSummary,
     /// Transverse metacentric height of the simulated hull at rest, m.
     pub gm_t_m: f64,
     /// The ship's natural roll period in calm water, 2π√((I_x + a₄₄)/(ρ g ∇ GM)) with the
@@ -71,6 +73,39 @@ pub struct Summary {
     pub zigzag: Option<ZigzagMetrics>,
     /// Warnings about the input.
     pub warnings: Vec<String>,
+}
+
+/// The propulsion of a run over its whole record (the initial state and every output
+/// row): the speed through water V = √(u² + v²) and the propeller rate.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct PropulsionSummary {
+    /// `rpm` (the self-propulsion rate held) or `speed` (the speed governor).
+    pub control: &'static str,
+    /// Mean speed through water, knots.
+    pub mean_speed_kn: f64,
+    /// Least speed through water, knots.
+    pub min_speed_kn: f64,
+    /// Greatest speed through water, knots.
+    pub max_speed_kn: f64,
+    /// Mean propeller rate, rpm.
+    pub mean_rpm: f64,
+    /// Greatest propeller rate, rpm.
+    pub max_rpm: f64,
+}
+
+/// The [`PropulsionSummary`] of the run `p` that recorded `rec`.
+fn propulsion_summary(p: &Simulation, rec: &Recording) -> PropulsionSummary {
+    let speed = rec.speed_kn();
+    let count = speed.len().max(1) as f64;
+    let fold = |v: &[f64], f: fn(f64, f64) -> f64, start: f64| v.iter().copied().fold(start, f);
+    PropulsionSummary {
+        control: p.config.propulsion.name(),
+        mean_speed_kn: speed.iter().sum::<f64>() / count,
+        min_speed_kn: fold(&speed, f64::min, f64::INFINITY),
+        max_speed_kn: fold(&speed, f64::max, f64::NEG_INFINITY),
+        mean_rpm: 60.0 * rec.propeller_rps.iter().sum::<f64>() / count,
+        max_rpm: 60.0 * fold(&rec.propeller_rps, f64::max, f64::NEG_INFINITY),
+    }
 }
 
 /// The sea of a run in waves, as summarised.
@@ -224,6 +259,7 @@ pub(super) fn summarise(p: &Simulation, rec: &Recording, end: RunEnd) -> Summary
         end_time_s,
         approach_speed_kn: m_s_to_knots(cfg.speed_m_s),
         propeller_rpm: 60.0 * p.propeller_rps,
+        propulsion: propulsion_summary(p, rec),
         gm_t_m: p.ship.gm_t_m,
         calm_water_roll_period_s: p.ship.roll_period_s,
         equilibrium: EquilibriumSummary {

@@ -27,6 +27,11 @@ pub struct RunRow {
     /// when the run diverged or ended before the exposure;
     /// [`crate::stats::acceleration`]).
     pub max_lat_acc_m_s2: f64,
+    /// Mean speed through water √(u² + v²) over the exposure, knots (NaN when the run
+    /// diverged or ended before the exposure).
+    pub mean_speed_kn: f64,
+    /// Mean propeller rate over the exposure, rpm (NaN as `mean_speed_kn`).
+    pub mean_rpm: f64,
     /// CPU time of the run: of the pool thread that ran it from start to end
     /// (`CLOCK_THREAD_CPUTIME_ID`; [`crate::study::cpu`]), s.
     pub cpu_s: f64,
@@ -86,6 +91,8 @@ pub fn runs_table(study: &StudyConfig, rows: &[RunRow]) -> Table {
             rows.iter().map(|r| r.diverged).collect::<Vec<bool>>(),
         )
         .with_column("max_lat_acc_m_s2", f(&|r| r.max_lat_acc_m_s2))
+        .with_column("mean_speed_kn", f(&|r| r.mean_speed_kn))
+        .with_column("mean_rpm", f(&|r| r.mean_rpm))
         .with_column("exposure_s", roll(&|r| r.exposure_s))
         .with_column("cpu_s", f(&|r| r.cpu_s))
 }

@@ -20,7 +20,7 @@ use crate::forces::radiation::MemoryStages;
 use crate::ship::Ship;
 use crate::stats::acceleration::max_lateral_acceleration;
 use crate::stats::cell::run_roll;
-use crate::units::knots_to_m_s;
+use crate::units::{knots_to_m_s, m_s_to_knots};
 
 /// Roll beyond which a study run counts as capsized, rad (50°).
 pub const CAPSIZE_ROLL_RAD: f64 = 50.0 * std::f64::consts::PI / 180.0;
@@ -61,6 +61,7 @@ pub fn template(study: &StudyConfig, ship: &ShipConfig, speed_kn: f64) -> Simula
         speed_m_s: knots_to_m_s(speed_kn),
         course_rad: 0.0,
         manoeuvre,
+        propulsion: study.propulsion,
         manoeuvre_name: match study.manoeuvre {
             StudyManoeuvre::CourseKeeping => "course_keeping".to_string(),
             StudyManoeuvre::TurningCircle { .. } => "turning_circle".to_string(),
@@ -176,6 +177,8 @@ pub(super) fn one_run(
                 capsize_time_s: f64::NAN,
                 diverged: true,
                 max_lat_acc_m_s2: f64::NAN,
+                mean_speed_kn: f64::NAN,
+                mean_rpm: f64::NAN,
                 cpu_s: cpu::thread_cpu_s() - cpu_started_s,
             });
         }
@@ -190,6 +193,21 @@ pub(super) fn one_run(
         RunEnd::Diverged { .. } | RunEnd::Interrupted { .. } => (false, f64::NAN, true),
     };
     let dt_out = study.dt_s * OUTPUT_EVERY_STEPS as f64;
+    // Mean speed through water (knots) and propeller rate (rpm) over the exposure.
+    let exposure_mean = |values: &mut dyn Iterator<Item = f64>| {
+        let (sum, count) = values.fold((0.0, 0usize), |(s, c), v| (s + v, c + 1));
+        if diverged || count == 0 {
+            f64::NAN
+        } else {
+            sum / count as f64
+        }
+    };
+    let mean_speed_kn = exposure_mean(
+        &mut rec.nu[start..]
+            .iter()
+            .map(|n| m_s_to_knots(n[0].hypot(n[1]))),
+    );
+    let mean_rpm = exposure_mean(&mut rec.propeller_rps[start..].iter().map(|n| 60.0 * n));
     let (roll, max_lat_acc_m_s2) = if diverged {
         (None, f64::NAN)
     } else {
@@ -213,6 +231,8 @@ pub(super) fn one_run(
         capsize_time_s,
         diverged,
         max_lat_acc_m_s2,
+        mean_speed_kn,
+        mean_rpm,
         cpu_s: cpu::thread_cpu_s() - cpu_started_s,
     })
 }

@@ -313,6 +313,8 @@ pub fn read_run(
         capsize_time_s: f64("capsize_time_s")?,
         diverged: bool("diverged")?,
         max_lat_acc_m_s2: f64("max_lat_acc_m_s2")?,
+        mean_speed_kn: f64("mean_speed_kn")?,
+        mean_rpm: f64("mean_rpm")?,
         cpu_s: f64("cpu_s")?,
     }))
 }
