@@ -14,7 +14,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use rollrisk::forces::seaway::FroudeKrylovModel;
+use rollrisk::forces::seaway::{FroudeKrylovModel, ShipForces};
 use rollrisk::forces::{Actuators, ForceModel};
 use rollrisk::simulation::Simulation;
 use rollrisk::trig::{Arith, Plain, Simd};
@@ -197,7 +197,49 @@ fn seaway(c: &mut Criterion) {
         force_s / vector_floor_s
     );
 
+    // The same forces with the diffraction table of the approach speed alone (before
+    // the table by speed, issue 21): the cost of the interpolation in speed (the state's
+    // u = 8 m/s lies between two tabulated speeds), measured in the same run.
+    let frozen = {
+        let mut model = setup.model.clone();
+        model.excitation_by_speed = None;
+        let mut sea = model
+            .start_run(waves, prepared.config.dt_s)
+            .expect("the standard run's waves");
+        if let Some(d) = prepared
+            .simulator
+            .forces
+            .sea
+            .as_ref()
+            .and_then(|s| s.roll_disturbance())
+        {
+            sea.set_roll_disturbance(Some(d.clone()));
+        }
+        ShipForces::in_waves(
+            prepared.ship.forces.clone(),
+            sea,
+            &prepared.simulator.mass.added,
+        )
+    };
+    if let Some(sea) = &forces.sea {
+        sea.fill_tables();
+    }
+    if let Some(sea) = &frozen.sea {
+        sea.fill_tables();
+    }
+    let by_speed_s = per_call(&|t| forces.evaluate(black_box(&state), &actuators, t).force_n.x);
+    let frozen_s = per_call(&|t| frozen.evaluate(black_box(&state), &actuators, t).force_n.x);
+    eprintln!(
+        "force evaluation with the diffraction table by speed {:.1} µs, with the approach speed's alone {:.1} µs (ratio {:.3})",
+        1e6 * by_speed_s,
+        1e6 * frozen_s,
+        by_speed_s / frozen_s
+    );
+
     let mut group = c.benchmark_group("seaway");
+    group.bench_function("force_evaluation_in_waves_approach_speed_table", |b| {
+        b.iter(|| frozen.evaluate(black_box(&state), black_box(&actuators), 100.0))
+    });
     group.bench_function("force_evaluation_in_waves", |b| {
         b.iter(|| forces.evaluate(black_box(&state), black_box(&actuators), 100.0))
     });

@@ -3,6 +3,7 @@
 mod architecture;
 mod cli;
 mod common;
+mod diffraction_speed;
 mod froude_krylov;
 mod hydrodynamics;
 mod invariants;

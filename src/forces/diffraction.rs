@@ -20,6 +20,20 @@
 //! the lowest frequency's value below (long waves: diffraction vanishes there anyway) and
 //! taken as zero above (short waves do not reach the hull's depth).
 //!
+//! ## At the speed the ship makes
+//! X_D depends on the forward speed U (the encounter frequency of the radiation
+//! potentials and the U/(iω_e) terms of pitch and yaw, [`crate::hydro::strip_excitation`]).
+//! A table of several speeds U₀ < U₁ < … ([`ExcitationBySpeed`]) is interpolated
+//! linearly in the instantaneous forward speed u(t) (body surge velocity) at every
+//! evaluation, held at the end speeds outside the grid:
+//!
+//! X_D(ω_j, μ, u) = (1 − w) X_D(ω_j, μ, U_k) + w X_D(ω_j, μ, U_{k+1}),
+//! w = (u − U_k)/(U_{k+1} − U_k),
+//!
+//! so that at a tabulated speed (w = 0) the force is that of the table alone, to the
+//! bit ([`DiffractionForce::force_at`]). A table of one speed gives the force at that
+//! speed whatever u.
+//!
 //! The Froude–Krylov part is not used here: the engine integrates the incident pressure
 //! non-linearly (the Froude–Krylov force model). A data set that gives only the total force
 //! is refused, since the diffraction part cannot be separated from it.
@@ -43,17 +57,78 @@ pub enum DiffractionError {
     /// Empty frequency or heading lists.
     #[error("the excitation data have no frequencies or no headings")]
     Empty,
+    /// The tables of several speeds do not fit together.
+    #[error("excitation tables by speed: {0}")]
+    Speeds(String),
+}
+
+/// Excitation tables at several forward speeds, increasing, on one grid of headings
+/// (the diffraction force interpolates between them at the instantaneous speed).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ExcitationBySpeed {
+    tables: Vec<ExcitationForces>,
+}
+
+impl ExcitationBySpeed {
+    /// The tables `tables`, sorted by their speed.
+    ///
+    /// # Errors
+    /// [`DiffractionError::Speeds`] when there is none, two share a speed, a speed is
+    /// not finite, or their headings (around the circle) differ;
+    /// [`DiffractionError::NoSplit`] when one has no Froude–Krylov split.
+    pub fn new(mut tables: Vec<ExcitationForces>) -> Result<Self, DiffractionError> {
+        if tables.is_empty() {
+            return Err(DiffractionError::Speeds("no table".to_string()));
+        }
+        if tables.iter().any(|t| t.froude_krylov.is_none()) {
+            return Err(DiffractionError::NoSplit);
+        }
+        if tables.iter().any(|t| !t.speed_m_s.is_finite()) {
+            return Err(DiffractionError::Speeds(
+                "a speed is not finite".to_string(),
+            ));
+        }
+        tables.sort_by(|a, b| a.speed_m_s.total_cmp(&b.speed_m_s));
+        if tables.windows(2).any(|w| w[0].speed_m_s == w[1].speed_m_s) {
+            return Err(DiffractionError::Speeds(
+                "two tables at one speed".to_string(),
+            ));
+        }
+        let headings = tables[0].around_the_circle().heading_rad.clone();
+        if tables
+            .iter()
+            .any(|t| t.around_the_circle().heading_rad != headings)
+        {
+            return Err(DiffractionError::Speeds(
+                "the tables have different headings".to_string(),
+            ));
+        }
+        Ok(Self { tables })
+    }
+
+    /// The speeds of the tables, m/s, increasing.
+    pub fn speeds_m_s(&self) -> impl Iterator<Item = f64> + '_ {
+        self.tables.iter().map(|t| t.speed_m_s)
+    }
+
+    /// The tables, by increasing speed.
+    #[must_use]
+    pub fn tables(&self) -> &[ExcitationForces] {
+        &self.tables
+    }
 }
 
 /// The diffraction force of one run: the transfer functions of its wave components,
-/// tabulated over heading.
+/// tabulated over heading and forward speed.
 #[derive(Clone, Debug)]
 pub struct DiffractionForce {
     /// Relative headings of the table, rad, increasing in [0, 2π).
     headings_rad: Vec<f64>,
-    /// `table[heading * components + component]`: X_D per unit amplitude, 6 DOFs
-    /// (heading-major, so that the two columns an evaluation interpolates between are
-    /// two contiguous runs over the components).
+    /// Forward speeds of the table, m/s, increasing (one or more).
+    speeds_m_s: Vec<f64>,
+    /// `table[(speed * headings + heading) * components + component]`: X_D per unit
+    /// amplitude, 6 DOFs (heading-major within a speed, so that the columns an
+    /// evaluation interpolates between are contiguous runs over the components).
     table: Vec<[Complex64; 6]>,
     omega_rad_s: Vec<f64>,
     wavenumber_per_m: Vec<f64>,
@@ -75,38 +150,47 @@ impl DiffractionForce {
         excitation: &ExcitationForces,
         waves: &WaveComponents,
     ) -> Result<Self, DiffractionError> {
-        if excitation.froude_krylov.is_none() {
-            return Err(DiffractionError::NoSplit);
-        }
-        let (omega, headings) = (&excitation.omega_rad_s, &excitation.heading_rad);
-        if omega.is_empty() || headings.is_empty() {
-            return Err(DiffractionError::Empty);
-        }
-        // Headings in [0, 2π), sorted, with the other side mirrored when the data cover
-        // one side only.
-        let excitation = excitation.around_the_circle();
-        let headings_rad = excitation.heading_rad.clone();
-        let value =
-            |i: usize, column: usize| -> [Complex64; 6] { excitation.diffraction[i][column] };
-        let n = waves.omega_rad_s.len();
-        let mut table = Vec::with_capacity(n * headings_rad.len());
-        let last = omega.len() - 1;
-        for column in 0..headings_rad.len() {
-            for &w in &waves.omega_rad_s {
-                let x = if w > omega[last] {
-                    [Complex64::new(0.0, 0.0); 6]
-                } else {
-                    let b = GridBracket::frequency(omega, w.max(omega[0]))
-                        .map_err(|_| DiffractionError::Empty)?;
-                    let t = b.upper_weight();
-                    let (lo, hi) = (value(b.lower(), column), value(b.upper(), column));
-                    std::array::from_fn(|d| lo[d] * (1.0 - t) + hi[d] * t)
-                };
-                table.push(x);
-            }
-        }
-        Ok(Self {
+        let mut table = Vec::new();
+        let headings_rad = tabulate(excitation, waves, &mut table)?;
+        Ok(Self::of_table(
             headings_rad,
+            vec![excitation.speed_m_s],
+            table,
+            waves,
+        ))
+    }
+
+    /// Tabulate the diffraction transfer functions of the tables of `by_speed` for the
+    /// components of `waves`, to be interpolated at the instantaneous speed.
+    ///
+    /// # Errors
+    /// [`DiffractionError`] when a table has no Froude–Krylov split or is empty.
+    pub fn at_speeds(
+        by_speed: &ExcitationBySpeed,
+        waves: &WaveComponents,
+    ) -> Result<Self, DiffractionError> {
+        let mut table = Vec::new();
+        let mut headings_rad = Vec::new();
+        for excitation in by_speed.tables() {
+            headings_rad = tabulate(excitation, waves, &mut table)?;
+        }
+        Ok(Self::of_table(
+            headings_rad,
+            by_speed.speeds_m_s().collect(),
+            table,
+            waves,
+        ))
+    }
+
+    fn of_table(
+        headings_rad: Vec<f64>,
+        speeds_m_s: Vec<f64>,
+        table: Vec<[Complex64; 6]>,
+        waves: &WaveComponents,
+    ) -> Self {
+        Self {
+            headings_rad,
+            speeds_m_s,
             table,
             omega_rad_s: waves.omega_rad_s.clone(),
             wavenumber_per_m: waves.wavenumber_per_m.clone(),
@@ -119,14 +203,29 @@ impl DiffractionForce {
                 &waves.phase_rad,
             ]
             .map(|v| v.iter().fold(0.0f64, |m, x| m.max(x.abs()))),
-        })
+        }
+    }
+
+    /// The forward speeds of the table, m/s, increasing.
+    #[must_use]
+    pub fn speeds_m_s(&self) -> &[f64] {
+        &self.speeds_m_s
+    }
+
+    /// The diffraction force at the lowest speed of the table (the only one of a table
+    /// built by [`DiffractionForce::new`]): [`DiffractionForce::force_at`].
+    #[must_use]
+    pub fn force(&self, x_m: f64, y_m: f64, yaw_rad: f64, t_s: f64) -> [f64; 6] {
+        self.force_at(x_m, y_m, yaw_rad, self.speeds_m_s[0], t_s)
     }
 
     /// The diffraction force at time `t_s` on a ship with its CG at earth (X, Y) =
-    /// (`x_m`, `y_m`) and heading `yaw_rad`: body axes, about the CG, `[F; 6]` in N and
-    /// N·m. Allocation-free.
+    /// (`x_m`, `y_m`), heading `yaw_rad` and forward speed `speed_m_s` (the body surge
+    /// velocity u): body axes, about the CG, `[F; 6]` in N and N·m, the table
+    /// interpolated linearly in the speed and held at its end speeds outside them (module
+    /// documentation). Allocation-free.
     #[must_use]
-    pub fn force(&self, x_m: f64, y_m: f64, yaw_rad: f64, t_s: f64) -> [f64; 6] {
+    pub fn force_at(&self, x_m: f64, y_m: f64, yaw_rad: f64, speed_m_s: f64, t_s: f64) -> [f64; 6] {
         let Ok(bracket) = GridBracket::heading(&self.headings_rad, self.direction_rad - yaw_rad)
         else {
             // Only a non-finite heading fails: a diverged state.
@@ -140,10 +239,34 @@ impl DiffractionForce {
         let polynomial =
             omega_max * t_s.abs() + k_max * travel.abs() + phase_max <= REDUCTION_LIMIT_RAD;
         let n = self.omega_rad_s.len();
-        let (lower, upper) = (
-            &self.table[lo * n..(lo + 1) * n],
-            &self.table[hi * n..(hi + 1) * n],
-        );
+        let (speed, speed_weight) = self.speed_bracket(speed_m_s);
+        let columns = n * self.headings_rad.len();
+        let block = |k: usize| &self.table[k * columns..(k + 1) * columns];
+        let this = block(speed);
+        let (lower, upper) = (&this[lo * n..(lo + 1) * n], &this[hi * n..(hi + 1) * n]);
+        if speed_weight > 0.0 {
+            let next = block(speed + 1);
+            let (next_lower, next_upper) =
+                (&next[lo * n..(lo + 1) * n], &next[hi * n..(hi + 1) * n]);
+            for j in 0..n {
+                let theta = self.omega_rad_s[j] * t_s - self.wavenumber_per_m[j] * travel
+                    + self.phase_rad[j];
+                let (sin, cos) = if polynomial {
+                    Plain::sin_cos(theta)
+                } else {
+                    Reference::sin_cos(theta)
+                };
+                let a = self.amplitude_m[j];
+                let c = Complex64::new(a * cos, a * sin);
+                let (a, b, p, q) = (&lower[j], &upper[j], &next_lower[j], &next_upper[j]);
+                for d in 0..6 {
+                    let x = (a[d] * (1.0 - frac) + b[d] * frac) * (1.0 - speed_weight)
+                        + (p[d] * (1.0 - frac) + q[d] * frac) * speed_weight;
+                    out[d] += x.re * c.re - x.im * c.im;
+                }
+            }
+            return out;
+        }
         for j in 0..n {
             let theta =
                 self.omega_rad_s[j] * t_s - self.wavenumber_per_m[j] * travel + self.phase_rad[j];
@@ -162,6 +285,61 @@ impl DiffractionForce {
         }
         out
     }
+
+    /// The speed block k and the weight w of block k + 1 at `speed_m_s`: w = 0 at a
+    /// tabulated speed and outside the table (held at its ends), k + 1 a block when
+    /// w > 0. A non-finite speed takes the lowest block.
+    fn speed_bracket(&self, speed_m_s: f64) -> (usize, f64) {
+        let speeds = &self.speeds_m_s;
+        let above = speeds.partition_point(|&s| s <= speed_m_s);
+        if above == 0 || !speed_m_s.is_finite() {
+            return (0, 0.0);
+        }
+        if above == speeds.len() {
+            return (above - 1, 0.0);
+        }
+        let k = above - 1;
+        (k, (speed_m_s - speeds[k]) / (speeds[k + 1] - speeds[k]))
+    }
+}
+
+/// Append the diffraction transfer functions of `excitation` at the components of
+/// `waves` to `table`, heading-major (module documentation); the headings of the
+/// table, rad, in [0, 2π).
+fn tabulate(
+    excitation: &ExcitationForces,
+    waves: &WaveComponents,
+    table: &mut Vec<[Complex64; 6]>,
+) -> Result<Vec<f64>, DiffractionError> {
+    if excitation.froude_krylov.is_none() {
+        return Err(DiffractionError::NoSplit);
+    }
+    let (omega, headings) = (&excitation.omega_rad_s, &excitation.heading_rad);
+    if omega.is_empty() || headings.is_empty() {
+        return Err(DiffractionError::Empty);
+    }
+    // Headings in [0, 2π), sorted, with the other side mirrored when the data cover
+    // one side only.
+    let excitation = excitation.around_the_circle();
+    let headings_rad = excitation.heading_rad.clone();
+    let value = |i: usize, column: usize| -> [Complex64; 6] { excitation.diffraction[i][column] };
+    table.reserve(waves.omega_rad_s.len() * headings_rad.len());
+    let last = omega.len() - 1;
+    for column in 0..headings_rad.len() {
+        for &w in &waves.omega_rad_s {
+            let x = if w > omega[last] {
+                [Complex64::new(0.0, 0.0); 6]
+            } else {
+                let b = GridBracket::frequency(omega, w.max(omega[0]))
+                    .map_err(|_| DiffractionError::Empty)?;
+                let t = b.upper_weight();
+                let (lo, hi) = (value(b.lower(), column), value(b.upper(), column));
+                std::array::from_fn(|d| lo[d] * (1.0 - t) + hi[d] * t)
+            };
+            table.push(x);
+        }
+    }
+    Ok(headings_rad)
 }
 
 #[cfg(test)]

@@ -56,7 +56,7 @@ use std::sync::Arc;
 use nalgebra::{Matrix6, Vector3};
 
 use super::calm_water::CalmWaterForces;
-use super::diffraction::{DiffractionError, DiffractionForce};
+use super::diffraction::{DiffractionError, DiffractionForce, ExcitationBySpeed};
 use super::disturbance::RollDisturbance;
 use super::froude_krylov::panel::{PanelFroudeKrylov, PanelOptions};
 use super::froude_krylov::sectional::{SectionalFroudeKrylov, SectionalWaves};
@@ -150,6 +150,9 @@ pub struct SeawayModel {
     pub froude_krylov: FroudeKrylovModel,
     /// Excitation transfer functions (the diffraction part is used).
     pub excitation: Arc<ExcitationForces>,
+    /// Excitation at several forward speeds, for the diffraction force at the
+    /// instantaneous speed (`None`: `excitation` at every speed).
+    pub excitation_by_speed: Option<Arc<ExcitationBySpeed>>,
     /// The zero-speed radiation coefficients the kernels were computed from (for
     /// frequency-domain checks and reports).
     pub radiation: Arc<RadiationCoefficients>,
@@ -277,7 +280,10 @@ impl SeawayModel {
         };
         Ok(SeaForces {
             froude_krylov: self.froude_krylov.start(waves)?,
-            diffraction: DiffractionForce::new(&self.excitation, waves)?,
+            diffraction: match &self.excitation_by_speed {
+                Some(by_speed) => DiffractionForce::at_speeds(by_speed, waves)?,
+                None => DiffractionForce::new(&self.excitation, waves)?,
+            },
             memory,
             disturbance: None,
             stages: self.stages,
@@ -362,9 +368,13 @@ impl SeaForces {
         let r = self.ramp(t_s);
         let mut total = self.froude_krylov.force(state, t_s, r);
         if r != 0.0 && !self.waves.omega_rad_s.is_empty() {
-            let d = self
-                .diffraction
-                .force(state.eta[0], state.eta[1], state.eta[5], t_s);
+            let d = self.diffraction.force_at(
+                state.eta[0],
+                state.eta[1],
+                state.eta[5],
+                state.nu[0],
+                t_s,
+            );
             total += Force6 {
                 force_n: Vector3::new(d[0], d[1], d[2]) * r,
                 moment_n_m: Vector3::new(d[3], d[4], d[5]) * r,

@@ -14,7 +14,7 @@ use std::sync::Arc;
 
 use nalgebra::Matrix6;
 
-use super::coefficients::{HydroData, RadiationCoefficients};
+use super::coefficients::{ExcitationForces, HydroData, RadiationCoefficients};
 use super::frank::FrankOptions;
 use super::import::veres::read_veres;
 use super::import::wamit::{WamitFiles, WamitOptions, read_wamit};
@@ -222,6 +222,68 @@ pub fn seaway_data(
     }
     let excitation = seaway_data(cfg, body, excitation_speed_m_s, excitation_speed_m_s)?.excitation;
     Ok(HydroData { excitation, ..data })
+}
+
+/// [`seaway_data`] with the excitation at each of `excitation_speeds_m_s` besides:
+/// the data (radiation at `radiation_speed_m_s`, excitation at the first speed) and the
+/// excitation tables, one per distinct speed of the data (strip theory: every speed,
+/// from one set of section solutions; WAMIT: its zero-speed table once; Veres: the
+/// file's speeds closest to those asked, each once).
+///
+/// # Errors
+/// As [`hydro_data`]; [`HydroSourceError::NoSpeeds`] for no speed at all.
+pub fn seaway_data_at_speeds(
+    cfg: &ShipConfig,
+    body: &FloatingBody<'_>,
+    radiation_speed_m_s: f64,
+    excitation_speeds_m_s: &[f64],
+) -> Result<(HydroData, Vec<ExcitationForces>), HydroSourceError> {
+    let Some(&first) = excitation_speeds_m_s.first() else {
+        return Err(HydroSourceError::NoSpeeds {
+            path: cfg.path.clone(),
+        });
+    };
+    let mut tables: Vec<ExcitationForces> = Vec::new();
+    let data = if matches!(cfg.hydrodynamics, HydrodynamicsSource::Strip) {
+        let options = FrankOptions {
+            rho_kg_m3: cfg.rho_kg_m3,
+            g_m_s2: cfg.g_m_s2,
+            ..FrankOptions::default()
+        };
+        let runtime = |source: HydroError| HydroSourceError::Compute {
+            path: cfg.path.clone(),
+            source,
+        };
+        let model = StripModel::new(body.hull, body.draught_m, body.lcg_m, body.kg_m, options)
+            .map_err(runtime)?;
+        let (radiation, by_speed) = model
+            .hydrodynamics_at_speeds(
+                &default_strip_frequencies(),
+                &default_strip_headings_rad(),
+                radiation_speed_m_s,
+                excitation_speeds_m_s,
+                body.surge_added_mass_kg,
+            )
+            .map_err(runtime)?;
+        tables = by_speed;
+        HydroData {
+            source: "strip".to_string(),
+            radiation,
+            excitation: Some(tables[0].clone()),
+            hydrostatic_stiffness: None,
+        }
+    } else {
+        let data = seaway_data(cfg, body, radiation_speed_m_s, first)?;
+        for &speed in excitation_speeds_m_s {
+            if let Some(e) = seaway_data(cfg, body, radiation_speed_m_s, speed)?.excitation {
+                tables.push(e);
+            }
+        }
+        data
+    };
+    tables.sort_by(|a, b| a.speed_m_s.total_cmp(&b.speed_m_s));
+    tables.dedup_by(|a, b| a.speed_m_s == b.speed_m_s);
+    Ok((data, tables))
 }
 
 /// The high-frequency limit of the damping b∞ of the coefficients `c`: zero for the

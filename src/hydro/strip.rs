@@ -429,7 +429,36 @@ impl StripModel {
         ),
         crate::error::HydroError,
     > {
-        let speed_m_s = excitation_speed_m_s;
+        let (radiation, mut excitation) = self.hydrodynamics_at_speeds(
+            omega_rad_s,
+            headings_rad,
+            radiation_speed_m_s,
+            &[excitation_speed_m_s],
+            a11_kg,
+        )?;
+        Ok((radiation, excitation.remove(0)))
+    }
+
+    /// As [`StripModel::hydrodynamics_at`], with the excitation at each of the speeds
+    /// `excitation_speeds_m_s` (in their order) from the same section solutions (the
+    /// diffraction force at the instantaneous speed, [`crate::forces::diffraction`]).
+    ///
+    /// # Errors
+    /// As [`StripModel::hydrodynamics`].
+    pub fn hydrodynamics_at_speeds(
+        &self,
+        omega_rad_s: &[f64],
+        headings_rad: &[f64],
+        radiation_speed_m_s: f64,
+        excitation_speeds_m_s: &[f64],
+        a11_kg: f64,
+    ) -> Result<
+        (
+            super::coefficients::RadiationCoefficients,
+            Vec<super::coefficients::ExcitationForces>,
+        ),
+        crate::error::HydroError,
+    > {
         use super::strip_excitation::{ContourWave, ContourWavenumber, mirrored_diffraction};
         use rayon::prelude::*;
         use rustfft::num_complex::Complex64;
@@ -475,7 +504,8 @@ impl StripModel {
         // are computed once per frequency for each distinct pair, and only the phase
         // along the ship is formed per heading.
         let same = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + a.abs());
-        let per_frequency: Vec<Vec<Pair>> = omega_rad_s
+        // per_frequency[frequency][speed][heading]
+        let per_frequency: Vec<Vec<Vec<Pair>>> = omega_rad_s
             .par_iter()
             .map(|&w| {
                 let k = w * w / g;
@@ -487,86 +517,103 @@ impl StripModel {
                 // already formed for (|ω_e|, conjugate) pairs.
                 let mut waves: Vec<(f64, Vec<ContourWave>)> = Vec::new();
                 let mut diffraction: Vec<(usize, f64, bool, Vec<[Complex64; 3]>)> = Vec::new();
-                headings_rad
+                excitation_speeds_m_s
                     .iter()
-                    .map(|&mu| {
-                        let (s, c) = mu.sin_cos();
-                        let s_abs = s.abs();
-                        let omega_e = w - k * speed_m_s * c;
-                        let held = omega_e
-                            .abs()
-                            .clamp(omega_rad_s[0], omega_rad_s[omega_rad_s.len() - 1]);
-                        let conjugate = omega_e < 0.0;
-                        let fk = match waves.iter().position(|e| same(e.0, s_abs)) {
-                            Some(i) => i,
-                            None => {
-                                waves.push((s_abs, at_k.iter().map(|c| c.at(s_abs)).collect()));
-                                waves.len() - 1
-                            }
-                        };
-                        let found = diffraction
+                    .map(|&speed_m_s| {
+                        headings_rad
                             .iter()
-                            .position(|e| e.0 == fk && same(e.1, held) && e.2 == conjugate);
-                        let di = match found {
-                            Some(i) => i,
-                            None => {
-                                let b = super::rao::GridBracket::frequency(omega_rad_s, held)
-                                    .map_err(|e| crate::error::HydroError::Strip(e.to_string()))?;
-                                let (lo, hi, t) = (b.lower(), b.upper(), b.upper_weight());
-                                let d: Vec<[Complex64; 3]> = waves[fk]
+                            .map(|&mu| {
+                                let (s, c) = mu.sin_cos();
+                                let s_abs = s.abs();
+                                let omega_e = w - k * speed_m_s * c;
+                                let held = omega_e
+                                    .abs()
+                                    .clamp(omega_rad_s[0], omega_rad_s[omega_rad_s.len() - 1]);
+                                let conjugate = omega_e < 0.0;
+                                let fk = match waves.iter().position(|e| same(e.0, s_abs)) {
+                                    Some(i) => i,
+                                    None => {
+                                        waves.push((
+                                            s_abs,
+                                            at_k.iter().map(|c| c.at(s_abs)).collect(),
+                                        ));
+                                        waves.len() - 1
+                                    }
+                                };
+                                let found = diffraction
+                                    .iter()
+                                    .position(|e| e.0 == fk && same(e.1, held) && e.2 == conjugate);
+                                let di = match found {
+                                    Some(i) => i,
+                                    None => {
+                                        let b =
+                                            super::rao::GridBracket::frequency(omega_rad_s, held)
+                                                .map_err(|e| {
+                                                crate::error::HydroError::Strip(e.to_string())
+                                            })?;
+                                        let (lo, hi, t) = (b.lower(), b.upper(), b.upper_weight());
+                                        let d: Vec<[Complex64; 3]> = waves[fk]
+                                            .1
+                                            .iter()
+                                            .enumerate()
+                                            .map(|(n, wave)| {
+                                                let at = |f: usize| {
+                                                    wave.diffraction(&solutions[f][n].1, conjugate)
+                                                };
+                                                if t <= 0.0 {
+                                                    at(lo)
+                                                } else if t >= 1.0 {
+                                                    at(hi)
+                                                } else {
+                                                    let (d_lo, d_hi) = (at(lo), at(hi));
+                                                    std::array::from_fn(|m| {
+                                                        d_lo[m] * (1.0 - t) + d_hi[m] * t
+                                                    })
+                                                }
+                                            })
+                                            .collect();
+                                        diffraction.push((fk, held, conjugate, d));
+                                        diffraction.len() - 1
+                                    }
+                                };
+                                let integrals: Vec<_> = waves[fk]
                                     .1
                                     .iter()
-                                    .enumerate()
-                                    .map(|(n, wave)| {
-                                        let at = |f: usize| {
-                                            wave.diffraction(&solutions[f][n].1, conjugate)
-                                        };
-                                        if t <= 0.0 {
-                                            at(lo)
-                                        } else if t >= 1.0 {
-                                            at(hi)
+                                    .zip(&diffraction[di].3)
+                                    .map(|(f, d)| {
+                                        if s < 0.0 {
+                                            (f.integrals.mirrored(), mirrored_diffraction(d))
                                         } else {
-                                            let (d_lo, d_hi) = (at(lo), at(hi));
-                                            std::array::from_fn(|m| {
-                                                d_lo[m] * (1.0 - t) + d_hi[m] * t
-                                            })
+                                            (f.integrals, *d)
                                         }
                                     })
                                     .collect();
-                                diffraction.push((fk, held, conjugate, d));
-                                diffraction.len() - 1
-                            }
-                        };
-                        let integrals: Vec<_> = waves[fk]
-                            .1
-                            .iter()
-                            .zip(&diffraction[di].3)
-                            .map(|(f, d)| {
-                                if s < 0.0 {
-                                    (f.integrals.mirrored(), mirrored_diffraction(d))
-                                } else {
-                                    (f.integrals, *d)
-                                }
+                                Ok(super::strip_excitation::ship_excitation(
+                                    &stations, &integrals, w, mu, speed_m_s, rho, g,
+                                ))
                             })
-                            .collect();
-                        Ok(super::strip_excitation::ship_excitation(
-                            &stations, &integrals, w, mu, speed_m_s, rho, g,
-                        ))
+                            .collect::<Result<Vec<Pair>, crate::error::HydroError>>()
                     })
-                    .collect::<Result<Vec<Pair>, crate::error::HydroError>>()
+                    .collect::<Result<Vec<Vec<Pair>>, crate::error::HydroError>>()
             })
             .collect::<Result<_, _>>()?;
-        let (froude_krylov, diffraction) = per_frequency
-            .into_iter()
-            .map(|row| row.into_iter().unzip::<_, _, Vec<_>, Vec<_>>())
-            .unzip();
-        let excitation = super::coefficients::ExcitationForces {
-            speed_m_s,
-            omega_rad_s: omega_rad_s.to_vec(),
-            heading_rad: headings_rad.to_vec(),
-            froude_krylov: Some(froude_krylov),
-            diffraction,
-        };
+        let excitation = excitation_speeds_m_s
+            .iter()
+            .enumerate()
+            .map(|(v, &speed_m_s)| {
+                let (froude_krylov, diffraction) = per_frequency
+                    .iter()
+                    .map(|row| row[v].iter().copied().unzip::<_, _, Vec<_>, Vec<_>>())
+                    .unzip();
+                super::coefficients::ExcitationForces {
+                    speed_m_s,
+                    omega_rad_s: omega_rad_s.to_vec(),
+                    heading_rad: headings_rad.to_vec(),
+                    froude_krylov: Some(froude_krylov),
+                    diffraction,
+                }
+            })
+            .collect();
         Ok((radiation, excitation))
     }
 

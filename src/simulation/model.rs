@@ -15,13 +15,14 @@ use crate::config::simulation::{SeawayConfig, SimulationConfig};
 use crate::dynamics::mass_matrix::MassMatrix;
 use crate::dynamics::rk4::Rk4;
 use crate::dynamics::simulate::Simulator;
+use crate::forces::diffraction::ExcitationBySpeed;
 use crate::forces::disturbance::RollDisturbance;
 use crate::forces::seaway::{
     FroudeKrylovModel, SeawayModel, ShipForces, radiating_dofs, seakeeping_kernels_of,
 };
 use crate::hydro::rao::radiation_at;
 use crate::hydro::retardation::{KernelOptions, RetardationKernels};
-use crate::hydro::source::{FloatingBody, seaway_data};
+use crate::hydro::source::{FloatingBody, seaway_data_at_speeds};
 use crate::ship::Ship;
 
 impl<'a> From<&'a Ship> for FloatingBody<'a> {
@@ -225,7 +226,9 @@ impl SpeedModel {
 /// model, the name of the hydrodynamic data's source and a₄₄ at the natural roll
 /// frequency (kg·m²). The radiation (a∞, kernels)
 /// is the zero-speed data's ([`crate::forces::seaway`]); the excitation is computed at
-/// the approach speed (strip theory, Veres) or taken at zero speed (WAMIT).
+/// the speeds [`excitation_speeds_m_s`] (strip theory; Veres: the file's closest) or taken
+/// at zero speed (WAMIT), the model's `excitation` that at the approach speed, and the
+/// diffraction force is interpolated at the instantaneous speed.
 ///
 /// # Errors
 /// [`SimulationError`] when the data, the kernels or the mass matrix cannot be formed.
@@ -235,6 +238,29 @@ pub fn seaway_model(
     sc: &SeawayConfig,
 ) -> Result<(MassMatrix, SeawayModel, String, f64), SimulationError> {
     seaway_model_timed(config, ship, sc, &mut PhaseClock::new(&CancelToken::new()))
+}
+
+/// The forward speeds at which the excitation is tabulated, as fractions of the
+/// approach speed U: the diffraction force is interpolated between them at the
+/// instantaneous surge speed ([`crate::forces::diffraction`]). From 0 (a ship stopped
+/// in waves) through 0.5 U (the speed a turn at a held rate falls to, the seed case's
+/// 16.5 → 9–11 kn) to 1.1 U (what the speed governor and following seas reach), finer
+/// near U where a governed ship stays (±3 %).
+pub const EXCITATION_SPEED_FRACTIONS: [f64; 7] = [0.0, 0.25, 0.5, 0.75, 0.9, 1.0, 1.1];
+
+/// The speeds of the excitation tables for the approach speed `approach_m_s`, m/s:
+/// the approach speed first (the run's reference table), then
+/// [`EXCITATION_SPEED_FRACTIONS`] × U, each once (one speed, 0, at U = 0).
+#[must_use]
+pub fn excitation_speeds_m_s(approach_m_s: f64) -> Vec<f64> {
+    let mut speeds = vec![approach_m_s];
+    for f in EXCITATION_SPEED_FRACTIONS {
+        let speed = f * approach_m_s;
+        if !speeds.contains(&speed) {
+            speeds.push(speed);
+        }
+    }
+    speeds
 }
 
 /// [`seaway_model`], its phases timed by `clock` (which stops it between two phases
@@ -250,13 +276,12 @@ fn seaway_model_timed(
         what,
         message: e.to_string(),
     };
-    // The radiation at zero speed, the excitation at the approach speed.
-    let mut data = seaway_data(
-        &config.ship,
-        &FloatingBody::from(ship),
-        0.0,
-        config.speed_m_s.max(0.0),
-    )?;
+    // The radiation at zero speed, the excitation at the approach speed and at the
+    // speeds of the diffraction table.
+    let speeds = excitation_speeds_m_s(config.speed_m_s.max(0.0));
+    let (mut data, by_speed) =
+        seaway_data_at_speeds(&config.ship, &FloatingBody::from(ship), 0.0, &speeds)?;
+    let by_speed = ExcitationBySpeed::new(by_speed).map_err(|e| runtime("waves", &e))?;
     clock.done("hydrodynamics")?;
     let options = KernelOptions {
         dt_s: None,
@@ -298,6 +323,7 @@ fn seaway_model_timed(
     let mut model = SeawayModel {
         froude_krylov,
         excitation: Arc::new(excitation),
+        excitation_by_speed: Some(Arc::new(by_speed)),
         radiation: Arc::new(data.radiation),
         kernels: Some(Arc::new(seakeeping_kernels_of(&kernels, dofs))),
         stages: sc.memory_stages,
