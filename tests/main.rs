@@ -3,6 +3,7 @@
 mod architecture;
 mod cli;
 mod common;
+mod diffraction_speed;
 mod froude_krylov;
 mod hydrodynamics;
 mod invariants;
@@ -16,6 +17,7 @@ mod reference_data;
 mod reference_hydrostatics;
 mod reference_s175;
 mod seaway;
+mod speed_control;
 mod study;
 mod surge_radiation;
 mod waves;

@@ -107,6 +107,8 @@ mod tests {
             capsize_time_s: capsized.then_some(300.0),
             diverged,
             max_lat_acc_m_s2: (!diverged).then_some(lat_acc),
+            mean_speed_kn: None,
+            mean_rpm: None,
             cpu_s: Some(1.0),
         }
     }

@@ -9,6 +9,7 @@ use serde::Deserialize;
 
 use super::check::Checker;
 use super::options::{EquationsOfMotion, FroudeKrylovPath, MemoryModel, MemoryStages};
+use super::propulsion::{Propulsion, RawPropulsion};
 use super::sea::{RawWaves, SeaState};
 use super::ship::ShipConfig;
 use super::toml_file::{FileKind, parse_toml_as, read_config_input};
@@ -65,6 +66,8 @@ pub struct RawSimulation {
     pub equations_of_motion: Option<String>,
     /// The manoeuvre.
     pub manoeuvre: RawManoeuvre,
+    /// How the propeller rate is set (default: the self-propulsion rate held).
+    pub propulsion: Option<RawPropulsion>,
     /// The sea (absent: the calm-water model without radiation memory).
     pub waves: Option<RawWaves>,
     /// Froude–Krylov path in waves: `"sectional"` (default) or `"panel"`.
@@ -203,6 +206,8 @@ pub struct SimulationConfig {
     pub seaway: Option<SeawayConfig>,
     /// The equations of motion (calm water and waves).
     pub equations_of_motion: EquationsOfMotion,
+    /// How the propeller rate is set (`[propulsion]`; default [`Propulsion::Rpm`]).
+    pub propulsion: Propulsion,
 }
 
 /// The longest run accepted, s (one week): a longer one is a typo.
@@ -230,8 +235,10 @@ impl SimulationConfig {
         let seaway = raw.seaway(&c, timing.dt_s, timing.duration_s)?;
         let equations_of_motion =
             EquationsOfMotion::from_key(&c, raw.equations_of_motion.as_deref())?;
+        let propulsion = RawPropulsion::check(raw.propulsion.as_ref(), &c, Propulsion::Rpm)?;
         Ok(Self {
             equations_of_motion,
+            propulsion,
             path: path.to_path_buf(),
             seaway,
             ship,

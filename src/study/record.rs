@@ -27,6 +27,11 @@ pub struct RunRow {
     /// when the run diverged or ended before the exposure;
     /// [`crate::stats::acceleration`]).
     pub max_lat_acc_m_s2: Option<f64>,
+    /// Mean speed through water √(u² + v²) over the exposure, knots (`None` when the run
+    /// diverged or ended before the exposure).
+    pub mean_speed_kn: Option<f64>,
+    /// Mean propeller rate over the exposure, rpm (`None` as `mean_speed_kn`).
+    pub mean_rpm: Option<f64>,
     /// CPU time of the run: of the pool thread that ran it from start to end
     /// (`CLOCK_THREAD_CPUTIME_ID`; [`crate::study::cpu`]), s (`None` where the clock is
     /// not available).
@@ -91,6 +96,8 @@ pub fn runs_table(study: &StudyConfig, rows: &[RunRow]) -> Table {
             rows.iter().map(|r| r.diverged).collect::<Vec<bool>>(),
         )
         .with_column("max_lat_acc_m_s2", optional(&|r| r.max_lat_acc_m_s2))
+        .with_column("mean_speed_kn", optional(&|r| r.mean_speed_kn))
+        .with_column("mean_rpm", optional(&|r| r.mean_rpm))
         .with_column("exposure_s", roll(&|r| r.exposure_s))
         .with_column("cpu_s", optional(&|r| r.cpu_s))
 }

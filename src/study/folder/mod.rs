@@ -338,6 +338,8 @@ pub fn read_run(
         capsize_time_s: optional_f64("capsize_time_s")?,
         diverged: bool("diverged")?,
         max_lat_acc_m_s2: optional_f64("max_lat_acc_m_s2")?,
+        mean_speed_kn: optional_f64("mean_speed_kn")?,
+        mean_rpm: optional_f64("mean_rpm")?,
         cpu_s: optional_f64("cpu_s")?,
     }))
 }
