@@ -20,7 +20,8 @@ expected = {
         "roll_sig_amp_deg": f64,
         **{f"upcross_{t}": i64 for t in thresholds},
         "capsized": boolean, "capsize_time_s": f64, "diverged": boolean,
-        "max_lat_acc_m_s2": f64, "exposure_s": f64, "cpu_s": f64,
+        "max_lat_acc_m_s2": f64, "mean_speed_kn": f64, "mean_rpm": f64,
+        "exposure_s": f64, "cpu_s": f64,
     }),
     "cells.parquet": (cells, {
         "speed_kn": f64, "heading_deg": f64, "t1_s": f64, "hs_m": f64,
@@ -53,7 +54,7 @@ expected = {
 # column is required.
 runs_optional = {"max_abs_roll_deg", "roll_std_deg", "roll_sig_amp_deg",
                  *(f"upcross_{t}" for t in thresholds), "capsize_time_s",
-                 "max_lat_acc_m_s2", "exposure_s", "cpu_s"}
+                 "max_lat_acc_m_s2", "mean_speed_kn", "mean_rpm", "exposure_s", "cpu_s"}
 nullable = {
     "runs.parquet": runs_optional,
     "cells.parquet": {k for k in expected["cells.parquet"][1]
