@@ -319,7 +319,13 @@ fn hydrostatics(
             .map_err(|e| CommandError::Runtime(e.to_string()))?;
         return Ok(Some(text + "\n"));
     }
-    Ok(Some(report_.to_table()))
+    let mut text = report_.to_table();
+    if draught_m.is_none()
+        && let Some(damping) = hydrostatics::roll_damping_report(&ship)?
+    {
+        text += &damping.to_table();
+    }
+    Ok(Some(text))
 }
 
 fn main() -> ExitCode {

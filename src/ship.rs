@@ -5,7 +5,7 @@
 
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
-use crate::config::ship::{ResistanceConfig, RollInertia, ShipConfig};
+use crate::config::ship::{ResistanceConfig, RollInertia, RollModel, ShipConfig};
 use crate::dynamics::mass_matrix::MassMatrix;
 use crate::error::{ConfigError, HydrostaticsError, SimError, WaveForceError};
 use crate::forces::calm_water::CalmWaterForces;
@@ -14,13 +14,14 @@ use crate::forces::hydrostatic::HydrostaticForce;
 use crate::forces::manoeuvring::{CrossFlowStrip, LinearDerivatives, ManoeuvringHull};
 use crate::forces::propeller::Propeller;
 use crate::forces::resistance::{Resistance, ResistanceCurve};
-use crate::forces::roll_damping::Damping;
+use crate::forces::roll_damping::{Damping, IkedaSetup};
 use crate::forces::rudder::Rudder;
 use crate::forces::{Actuators, ForceModel};
 use crate::hull::Hull;
 use crate::hull::hydrostatics::{FloatingPosition, FormCoefficients, Hydrostatics};
 use crate::hull::offsets::read_offsets;
 use crate::hydro::estimate::{MainParticulars, ROLL_ADDED_FRACTION, estimate_added_mass};
+use crate::hydro::ikeda::{BilgeKeels, IkedaParticulars};
 use crate::state::State;
 
 /// The calm-water floating position of the CG found from the force model itself.
@@ -164,7 +165,7 @@ impl Ship {
                 &props.added,
                 side_force_z,
             )),
-            damping: damping(cfg, &afloat, &props),
+            damping: damping(cfg, &hull, &afloat, &props)?,
             hydrostatic: afloat.hydrostatic,
             rho_kg_m3: rho,
         };
@@ -625,8 +626,15 @@ fn manoeuvring_hull(
 
 /// Roll, heave and pitch damping from their ratios of critical: roll at the natural
 /// roll frequency (0 without one) on the total roll inertia, heave and pitch at their
-/// undamped frequencies √(C/M) with the design waterplane.
-fn damping(cfg: &ShipConfig, afloat: &Afloat, props: &MassProperties) -> Damping {
+/// undamped frequencies √(C/M) with the design waterplane. With
+/// `damping.roll_model = "ikeda"` the roll law is Ikeda's at the natural roll frequency
+/// ([`crate::forces::roll_damping::IkedaRollDamping`]; none without a roll period).
+fn damping(
+    cfg: &ShipConfig,
+    hull: &Hull,
+    afloat: &Afloat,
+    props: &MassProperties,
+) -> Result<Damping, ConfigError> {
     let (rho, g) = (cfg.rho_kg_m3, cfg.g_m_s2);
     let d = &cfg.damping;
     let omega_roll = match props.roll_period_s {
@@ -638,7 +646,7 @@ fn damping(cfg: &ShipConfig, afloat: &Afloat, props: &MassProperties) -> Damping
     let c55 = rho * g * afloat.volume_m3 * design.gm_l_m(cfg.mass.kg_m);
     let m33 = props.mass_matrix.total[(2, 2)];
     let m55 = props.mass_matrix.total[(4, 4)];
-    Damping {
+    let mut damping = Damping {
         roll_linear_n_m_s: Damping::linear_from_ratio(
             d.roll_zeta,
             omega_roll,
@@ -651,6 +659,90 @@ fn damping(cfg: &ShipConfig, afloat: &Afloat, props: &MassProperties) -> Damping
             (c55.max(0.0) / m55).sqrt(),
             m55,
         ),
+        roll_ikeda: None,
+    };
+    if matches!(d.roll_model, RollModel::Ikeda { .. }) && omega_roll > 0.0 {
+        let setup = ikeda_setup(
+            cfg,
+            hull,
+            afloat.form.breadth_m,
+            afloat.form.cb,
+            design.wetted_surface_m2,
+            omega_roll,
+        )?;
+        let (b1, b2) = setup.law.coefficients(0.0);
+        damping.roll_linear_n_m_s = b1;
+        damping.roll_quadratic_n_m_s2 = b2;
+        damping.roll_ikeda = Some(setup.law);
+    }
+    Ok(damping)
+}
+
+/// Ikeda's roll damping of the ship file `cfg` with hull `hull`, waterline beam
+/// `beam_m`, block coefficient `cb` and wetted surface `wetted_m2` at the design
+/// draught, at the roll frequency `omega_rad_s`, with the bilge keels of
+/// `damping.bilge_keel_*` (none for the linear roll model).
+///
+/// # Errors
+/// [`ConfigError`] (key `damping.roll_model`) when the strip sections cannot be solved.
+pub fn ikeda_setup(
+    cfg: &ShipConfig,
+    hull: &Hull,
+    beam_m: f64,
+    cb: f64,
+    wetted_m2: f64,
+    omega_rad_s: f64,
+) -> Result<IkedaSetup, ConfigError> {
+    let particulars = IkedaParticulars {
+        lpp_m: cfg.lpp_m,
+        beam_m,
+        draught_m: cfg.draught_m,
+        block_coefficient: cb,
+        wetted_surface_m2: wetted_m2,
+        kg_m: cfg.mass.kg_m,
+        rho_kg_m3: cfg.rho_kg_m3,
+        nu_m2_s: cfg.nu_m2_s,
+        g_m_s2: cfg.g_m_s2,
+    };
+    let keels = match cfg.damping.roll_model {
+        RollModel::Ikeda {
+            bilge_keels: Some(k),
+        } => Some(BilgeKeels {
+            length_m: k.length_m,
+            breadth_m: k.breadth_m,
+            x_ap_m: k.x_ap_m,
+        }),
+        _ => None,
+    };
+    IkedaSetup::new(hull, &particulars, cfg.mass.lcg_m, keels, omega_rad_s).map_err(|e| {
+        ConfigError::out_of_range(
+            &cfg.path,
+            "damping.roll_model",
+            "\"ikeda\"",
+            format!("a hull whose sections the strip theory solves ({e})"),
+        )
+    })
+}
+
+impl Ship {
+    /// Ikeda's roll damping of this ship at its natural roll frequency, whatever its
+    /// `damping.roll_model` (for reports); `None` without a roll period (GM ≤ 0).
+    ///
+    /// # Errors
+    /// As [`ikeda_setup`].
+    pub fn ikeda_roll_damping(&self, cfg: &ShipConfig) -> Result<Option<IkedaSetup>, ConfigError> {
+        let Some(t) = self.roll_period_s.filter(|t| t.is_finite()) else {
+            return Ok(None);
+        };
+        ikeda_setup(
+            cfg,
+            &self.hull,
+            self.beam_m,
+            self.block_coefficient,
+            self.design_hydrostatics.wetted_surface_m2,
+            std::f64::consts::TAU / t,
+        )
+        .map(Some)
     }
 }
 

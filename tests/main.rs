@@ -14,6 +14,7 @@ mod reference_2d;
 mod reference_data;
 mod reference_hydrostatics;
 mod reference_s175;
+mod roll_damping;
 mod seaway;
 mod study;
 mod surge_radiation;

@@ -622,3 +622,54 @@ fn err_a_sample_of_malformed_inputs_is_refused_cleanly() {
     assert!(sample.len() >= 10, "{}", sample.len());
     check(&sample);
 }
+
+/// The ship file's `[damping]` with `line` in place of `roll_zeta = 0.05`.
+fn ropax_damping(line: &str) -> String {
+    let text = config_text("ropax.toml");
+    assert!(text.contains("roll_zeta = 0.05\n"), "the RoPax's [damping] changed");
+    text.replace("roll_zeta = 0.05\n", &format!("{line}\n"))
+}
+
+/// The roll-damping keys of `[damping]`: an unknown `roll_model`, a linear-model key
+/// with `"ikeda"`, a bilge keel given by half, a breadth out of range. Each is one line
+/// naming the ship file, the key and the allowed values.
+#[test]
+fn err_roll_damping_keys_are_refused_cleanly() {
+    let case = |label: &str, text: String, needles: &[&str]| Case {
+        label: label.into(),
+        cmd: Cmd::Simulate,
+        file: "ropax.toml",
+        content: Content::Text(text),
+        needles: needles.iter().map(|s| (*s).to_string()).collect(),
+    };
+    let cases = vec![
+        case(
+            "unknown roll model",
+            ropax_damping("roll_model = \"quadratic\""),
+            &["ropax.toml", "damping.roll_model", "\"linear\", \"ikeda\""],
+        ),
+        case(
+            "roll_zeta with the ikeda model",
+            ropax_damping("roll_model = \"ikeda\"\nroll_zeta = 0.05"),
+            &["ropax.toml", "damping.roll_zeta", "roll_model = \"ikeda\""],
+        ),
+        case(
+            "bilge keel length without breadth",
+            ropax_damping("roll_model = \"ikeda\"\nbilge_keel_length_m = 40.0"),
+            &["ropax.toml", "damping.bilge_keel_breadth_m", "(0, 5] m"],
+        ),
+        case(
+            "bilge keel breadth out of range",
+            ropax_damping(
+                "roll_model = \"ikeda\"\nbilge_keel_length_m = 40.0\nbilge_keel_breadth_m = 50.0",
+            ),
+            &["ropax.toml", "damping.bilge_keel_breadth_m", "(0, 5] m"],
+        ),
+        case(
+            "bilge keels with the linear model",
+            ropax_damping("roll_zeta = 0.05\nbilge_keel_length_m = 40.0"),
+            &["ropax.toml", "damping.bilge_keel_length_m", "roll_model = \"ikeda\""],
+        ),
+    ];
+    check(&cases);
+}

@@ -216,6 +216,14 @@ pub struct RawDamping {
     pub heave_zeta: Option<f64>,
     /// Linear pitch damping ratio (default 0.2), a stand-in for radiation damping.
     pub pitch_zeta: Option<f64>,
+    /// Roll damping model: `"linear"` (ζ of critical, the default) or `"ikeda"`.
+    pub roll_model: Option<String>,
+    /// Bilge-keel length (each side), m (`ikeda` only; no keels when left out).
+    pub bilge_keel_length_m: Option<f64>,
+    /// Bilge-keel breadth, m (`ikeda` only; with the length).
+    pub bilge_keel_breadth_m: Option<f64>,
+    /// x of the bilge keels' centre from the AP, m (default Lpp/2).
+    pub bilge_keel_x_ap_m: Option<f64>,
 }
 
 /// `[water]`.
@@ -467,6 +475,33 @@ pub struct DampingConfig {
     pub heave_zeta: f64,
     /// Linear pitch damping ratio (default 0.2).
     pub pitch_zeta: f64,
+    /// Roll damping model.
+    pub roll_model: RollModel,
+}
+
+/// `damping.roll_model`: how the viscous roll damping is formed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RollModel {
+    /// −2 ζ ω_φ (I_x + a₄₄) p − B_q p|p| with the ship file's `roll_zeta` and
+    /// `roll_quadratic_n_m_s2` (the seed paper's linear term; the default).
+    Linear,
+    /// Ikeda's components ([`crate::hydro::ikeda`]), amplitude and speed dependent
+    /// ([`crate::forces::roll_damping`]).
+    Ikeda {
+        /// Bilge keels, if any.
+        bilge_keels: Option<BilgeKeelConfig>,
+    },
+}
+
+/// Bilge keels as given (`damping.bilge_keel_*`), one on each side.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BilgeKeelConfig {
+    /// Length of each keel, m.
+    pub length_m: f64,
+    /// Breadth (height normal to the hull), m.
+    pub breadth_m: f64,
+    /// x of the keels' centre from the AP, m.
+    pub x_ap_m: f64,
 }
 
 /// The ship file, validated; SI units, radians; positions still from the AP and the
@@ -574,7 +609,7 @@ impl ShipConfig {
         let propellers = raw.propellers.check(&c)?;
         let (rudders, max_deg, rate_deg) = raw.rudders.check(&c, lpp)?;
         let manoeuvring = raw.manoeuvring.check(&c, h.draught_m)?;
-        let damping = raw.damping.check(&c)?;
+        let damping = raw.damping.check(&c, lpp)?;
         let water = raw.water.check(&c)?;
         let base = path.parent().unwrap_or_else(|| Path::new("."));
         let offsets_path = base.join(&h.offsets);
@@ -950,8 +985,11 @@ impl RawManoeuvring {
 }
 
 impl RawDamping {
-    /// `[damping]`: ratios of critical in [0, 2], the quadratic roll term ≥ 0.
-    fn check(&self, c: &Checker) -> Result<DampingConfig, ConfigError> {
+    /// `[damping]`: ratios of critical in [0, 2], the quadratic roll term ≥ 0;
+    /// `roll_model` one of `"linear"`, `"ikeda"`; with `"ikeda"` no `roll_zeta` or
+    /// `roll_quadratic_n_m_s2` (Ikeda's method replaces them), bilge keels of length in
+    /// (0, Lpp] m and breadth in (0, 5] m given together, centred in [0, Lpp] m.
+    fn check(&self, c: &Checker, lpp_m: f64) -> Result<DampingConfig, ConfigError> {
         let d = self;
         for (key, v) in [
             ("damping.roll_zeta", d.roll_zeta),
@@ -965,11 +1003,97 @@ impl RawDamping {
         if let Some(q) = d.roll_quadratic_n_m_s2 {
             c.in_closed("damping.roll_quadratic_n_m_s2", q, 0.0, 1.0e15, "N·m·s²")?;
         }
+        let roll_model = match d.roll_model.as_deref().unwrap_or("linear") {
+            "linear" => {
+                for (key, given) in [
+                    ("damping.bilge_keel_length_m", d.bilge_keel_length_m),
+                    ("damping.bilge_keel_breadth_m", d.bilge_keel_breadth_m),
+                    ("damping.bilge_keel_x_ap_m", d.bilge_keel_x_ap_m),
+                ] {
+                    if let Some(v) = given {
+                        return Err(c.error(key, v, "only with damping.roll_model = \"ikeda\""));
+                    }
+                }
+                RollModel::Linear
+            }
+            "ikeda" => {
+                for (key, given) in [
+                    ("damping.roll_zeta", d.roll_zeta),
+                    ("damping.roll_quadratic_n_m_s2", d.roll_quadratic_n_m_s2),
+                ] {
+                    if let Some(v) = given {
+                        return Err(c.error(
+                            key,
+                            v,
+                            "not with damping.roll_model = \"ikeda\" (remove it: Ikeda's method gives the roll damping)",
+                        ));
+                    }
+                }
+                let bilge_keels = match (d.bilge_keel_length_m, d.bilge_keel_breadth_m) {
+                    (None, None) => {
+                        if let Some(x) = d.bilge_keel_x_ap_m {
+                            return Err(c.error(
+                                "damping.bilge_keel_x_ap_m",
+                                x,
+                                "with damping.bilge_keel_length_m and damping.bilge_keel_breadth_m",
+                            ));
+                        }
+                        None
+                    }
+                    (Some(length_m), Some(breadth_m)) => Some(BilgeKeelConfig {
+                        length_m: c.in_open_closed(
+                            "damping.bilge_keel_length_m",
+                            length_m,
+                            0.0,
+                            lpp_m,
+                            "m (at most Lpp)",
+                        )?,
+                        breadth_m: c.in_open_closed(
+                            "damping.bilge_keel_breadth_m",
+                            breadth_m,
+                            0.0,
+                            5.0,
+                            "m",
+                        )?,
+                        x_ap_m: c.in_closed(
+                            "damping.bilge_keel_x_ap_m",
+                            d.bilge_keel_x_ap_m.unwrap_or(0.5 * lpp_m),
+                            0.0,
+                            lpp_m,
+                            "m from the AP",
+                        )?,
+                    }),
+                    (Some(v), None) => {
+                        return Err(c.error(
+                            "damping.bilge_keel_breadth_m",
+                            format!("missing (length {v} m given)"),
+                            "in (0, 5] m, given with damping.bilge_keel_length_m",
+                        ));
+                    }
+                    (None, Some(v)) => {
+                        return Err(c.error(
+                            "damping.bilge_keel_length_m",
+                            format!("missing (breadth {v} m given)"),
+                            "in (0, Lpp] m, given with damping.bilge_keel_breadth_m",
+                        ));
+                    }
+                };
+                RollModel::Ikeda { bilge_keels }
+            }
+            other => {
+                return Err(c.error(
+                    "damping.roll_model",
+                    format!("\"{other}\""),
+                    "one of \"linear\", \"ikeda\"",
+                ));
+            }
+        };
         Ok(DampingConfig {
             roll_zeta: d.roll_zeta.unwrap_or(0.05),
             roll_quadratic_n_m_s2: d.roll_quadratic_n_m_s2.unwrap_or(0.0),
             heave_zeta: d.heave_zeta.unwrap_or(0.2),
             pitch_zeta: d.pitch_zeta.unwrap_or(0.2),
+            roll_model,
         })
     }
 }

@@ -3,12 +3,13 @@
 //! WAMIT-format and ShipX Veres files, strip-theory wave excitation, the documented
 //! estimate of the constant added-mass matrix used until a∞ comes from the data, and
 //! the linear frequency-domain response (motion RAOs) with the interpolation of the data
-//! in frequency and heading.
+//! in frequency and heading, and Ikeda's roll damping components ([`ikeda`]).
 
 pub mod coefficients;
 pub mod estimate;
 pub mod frank;
 pub mod green2d;
+pub mod ikeda;
 pub mod import;
 pub mod rao;
 pub mod retardation;

@@ -196,7 +196,10 @@ impl SpeedModel {
             SeaState::Regular { period_s, .. } => std::f64::consts::TAU / period_s,
             SeaState::Irregular { spectrum, .. } => spectrum.peak_frequency_rad_s(),
         };
-        let forces = ShipForces::in_waves(ship.forces.clone(), sea, &self.mass.added);
+        let mut calm = ship.forces.clone();
+        // The radiation memory carries the zero-speed wave damping (Ikeda's law keeps its speed correction).
+        calm.damping = calm.damping.with_wave_radiation_from_memory();
+        let forces = ShipForces::in_waves(calm, sea, &self.mass.added);
         Ok(Simulation {
             simulator: Simulator {
                 mass: self.mass.clone(),

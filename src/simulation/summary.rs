@@ -57,6 +57,8 @@ pub struct Summary {
     pub calm_water_roll_period_s: Option<f64>,
     /// Floating position at rest.
     pub equilibrium: EquilibriumSummary,
+    /// The roll damping used: model and ζ_eq at 5°, 10°, 20° at the approach speed.
+    pub roll_damping: crate::forces::roll_damping::RollDampingSummary,
     /// Roll statistics over the whole record.
     pub roll: Option<RollStats>,
     /// The sea and the wave model (runs in waves only).
@@ -226,6 +228,11 @@ pub(super) fn summarise(p: &Simulation, rec: &Recording, end: RunEnd) -> Summary
         propeller_rpm: 60.0 * p.propeller_rps,
         gm_t_m: p.ship.gm_t_m,
         calm_water_roll_period_s: p.ship.roll_period_s,
+        roll_damping: p.ship.forces.damping.roll_summary(
+            cfg.speed_m_s,
+            std::f64::consts::TAU / p.ship.roll_period_s.unwrap_or(f64::NAN),
+            p.ship.roll_inertia_total_kg_m2,
+        ),
         equilibrium: EquilibriumSummary {
             z_g_m: p.ship.equilibrium.z_g_m,
             pitch_deg: p.ship.equilibrium.pitch_rad.to_degrees(),
