@@ -626,7 +626,10 @@ fn err_a_sample_of_malformed_inputs_is_refused_cleanly() {
 /// The ship file's `[damping]` with `line` in place of `roll_zeta = 0.05`.
 fn ropax_damping(line: &str) -> String {
     let text = config_text("ropax.toml");
-    assert!(text.contains("roll_zeta = 0.05\n"), "the RoPax's [damping] changed");
+    assert!(
+        text.contains("roll_zeta = 0.05\n"),
+        "the RoPax's [damping] changed"
+    );
     text.replace("roll_zeta = 0.05\n", &format!("{line}\n"))
 }
 
@@ -668,7 +671,11 @@ fn err_roll_damping_keys_are_refused_cleanly() {
         case(
             "bilge keels with the linear model",
             ropax_damping("roll_zeta = 0.05\nbilge_keel_length_m = 40.0"),
-            &["ropax.toml", "damping.bilge_keel_length_m", "roll_model = \"ikeda\""],
+            &[
+                "ropax.toml",
+                "damping.bilge_keel_length_m",
+                "roll_model = \"ikeda\"",
+            ],
         ),
     ];
     check(&cases);

@@ -14,8 +14,7 @@ use std::f64::consts::PI;
 
 use rollrisk::config::ship::ShipConfig;
 use rollrisk::hydro::ikeda::{
-    LewisSection, bilge_keel_damping, eddy_speed_factor, nondimensional_factor,
-    wave_speed_factor,
+    LewisSection, bilge_keel_damping, eddy_speed_factor, nondimensional_factor, wave_speed_factor,
 };
 use rollrisk::ship::Ship;
 use rollrisk::simulation::Simulation;
@@ -73,8 +72,15 @@ fn val_bilge_keel_component_against_kawahara_et_al() {
     let mut worst: f64 = 0.0;
     for (omega_hat, b_hat_read) in read {
         let omega = omega_hat / scale;
-        let (normal, pressure) =
-            bilge_keel_damping(&midship, og, 0.2 * l, 0.025 * b, omega, 10f64.to_radians(), rho);
+        let (normal, pressure) = bilge_keel_damping(
+            &midship,
+            og,
+            0.2 * l,
+            0.025 * b,
+            omega,
+            10f64.to_radians(),
+            rho,
+        );
         let b_hat = (normal + pressure) * nd;
         let err = b_hat / b_hat_read - 1.0;
         eprintln!(
@@ -99,8 +105,8 @@ fn val_bilge_keel_component_against_kawahara_et_al() {
 /// τ = 0.29).
 #[test]
 fn val_wave_speed_correction_against_himeno_fig_4_7() {
-    let g = 9.81;
-    let b = 2.5;
+    let g: f64 = 9.81;
+    let b: f64 = 2.5;
     let d = 1.0;
     let omega = 0.719 / (b / (2.0 * g)).sqrt();
     let at_tau = |tau: f64| wave_speed_factor(omega, tau * g / omega, d, g);
@@ -108,7 +114,10 @@ fn val_wave_speed_correction_against_himeno_fig_4_7() {
     for (tau, read) in [(0.05, 1.018), (0.1, 1.074)] {
         let f = at_tau(tau);
         eprintln!("τ {tau}: {f:.3} (read {read})");
-        assert!((f / read - 1.0).abs() < 0.04, "τ {tau}: {f:.3} against {read}");
+        assert!(
+            (f / read - 1.0).abs() < 0.04,
+            "τ {tau}: {f:.3} against {read}"
+        );
     }
     for (tau, read) in [
         (0.25, 1.91),
@@ -120,7 +129,10 @@ fn val_wave_speed_correction_against_himeno_fig_4_7() {
     ] {
         let f = at_tau(tau);
         eprintln!("τ {tau}: {f:.3} (read {read})");
-        assert!((f / read - 1.0).abs() < 0.08, "τ {tau}: {f:.3} against {read}");
+        assert!(
+            (f / read - 1.0).abs() < 0.08,
+            "τ {tau}: {f:.3} against {read}"
+        );
     }
     let (tau_peak, peak) = (0..=600)
         .map(|i| {
@@ -147,7 +159,11 @@ fn val_ropax_ikeda_limits_and_zeta_eq() {
         .ikeda_roll_damping(&cfg)
         .expect("Ikeda set-up")
         .expect("a roll period");
-    let law = ship.forces.damping.roll_ikeda.expect("the ikeda law is selected");
+    let law = ship
+        .forces
+        .damping
+        .roll_ikeda
+        .expect("the ikeda law is selected");
     assert_eq!(law, setup.law);
     let w = setup.roll_frequency_rad_s;
     let critical = 2.0 * w * ship.roll_inertia_total_kg_m2;
@@ -177,7 +193,10 @@ fn val_ropax_ikeda_limits_and_zeta_eq() {
             let quadratic = 8.0 / (3.0 * PI) * w * f64::to_radians(deg) * b2;
             assert!((beq(deg) - b1 - quadratic).abs() <= 1e-9 * beq(deg));
             let c = setup.components(f64::to_radians(deg), u);
-            assert!((beq(deg) / c.total() - 1.0).abs() < 0.03, "{deg}° at {u} m/s");
+            assert!(
+                (beq(deg) / c.total() - 1.0).abs() < 0.03,
+                "{deg}° at {u} m/s"
+            );
         }
     }
 
@@ -203,51 +222,77 @@ fn val_ropax_ikeda_limits_and_zeta_eq() {
     assert!(z(20.0, 0.0) > z(5.0, 0.0));
 }
 
-/// Roll decays of the RoPax with `roll_model = "ikeda"` at 0 and 16.5 kn, from 10°:
-/// each decay cycle's damping ratio from the logarithmic decrement
-/// (src/stats/manoeuvre/roll_decay.rs) against the law's ζ_eq at that cycle's mean
-/// amplitude, within 10 % (the existing linear decay test's tolerance for the same
-/// analysis: the GZ curve's non-linearity and the other calm-water roll moments).
+/// Roll decays of the RoPax with `roll_model = "ikeda"` at 0 and 16.5 kn, from 10°,
+/// against the law's ζ_eq (a second method): each decay cycle's damping ratio from the
+/// logarithmic decrement (src/stats/manoeuvre/roll_decay.rs), less the damping the
+/// calm-water model has without any roll damping term (the same decay with the linear
+/// model at ζ = 0: the sway–roll coupling of the manoeuvring hull, the rudders and
+/// propellers, the heave and pitch damping; its ζ(A) line fitted over its cycles),
+/// against ζ_eq at that cycle's mean amplitude, within 10 % (the existing linear decay
+/// test's tolerance for the same analysis).
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "release: cargo test --release --test main roll_damping"
-)]
 fn val_ikeda_roll_decay_matches_zeta_eq() {
     let dir = tempfile::tempdir().expect("temp dir");
-    let ship_path = ropax_ikeda_file(dir.path());
-    for kn in [0.0, 16.5] {
+    let ikeda_ship = ropax_ikeda_file(dir.path());
+    let bare_text = std::fs::read_to_string(&ikeda_ship)
+        .expect("ship file")
+        .replace("roll_model = \"ikeda\"\n", "roll_zeta = 0.0\n");
+    let bare_ship = dir.path().join("ropax_bare.toml");
+    std::fs::write(&bare_ship, bare_text).expect("write ship file");
+    let decay = |ship: &std::path::Path, kn: f64| {
         let run = format!(
             "ship = \"{}\"\nduration_s = 500.0\ndt_s = 0.05\noutput_interval_s = 0.1\n\n[manoeuvre]\ntype = \"roll_decay\"\ninitial_roll_deg = 10.0\nspeed_kn = {kn}\n",
-            ship_path.display()
+            ship.display()
         );
         let run_path = dir.path().join("decay.toml");
         std::fs::write(&run_path, run).expect("write run file");
         let p = Simulation::from_file(&run_path).expect("run file");
         let o = p.run_to_end();
-        let decay = o.summary.decay.clone().expect("decay metrics");
+        (p, o.summary)
+    };
+    for kn in [0.0, 16.5] {
+        let (_, bare) = decay(&bare_ship, kn);
+        let bare = bare.decay.expect("decay metrics");
+        let (p, summary) = decay(&ikeda_ship, kn);
+        let metrics = summary.decay.clone().expect("decay metrics");
         let law = p.ship.forces.damping.roll_ikeda.expect("ikeda law");
         let w = law.roll_frequency_rad_s;
         let critical = 2.0 * w * p.ship.roll_inertia_total_kg_m2;
         let u = knots_to_m_s(kn);
-        assert!(decay.cycles.len() >= 4, "{} cycles", decay.cycles.len());
+        assert!(
+            metrics.cycles.len() >= 10,
+            "{} cycles",
+            metrics.cycles.len()
+        );
         let mut worst: f64 = 0.0;
-        for c in decay.cycles.iter().filter(|c| c.amplitude_rad > 1f64.to_radians()) {
+        for (i, c) in metrics.cycles.iter().enumerate() {
+            let background =
+                bare.zeta_fit_intercept + bare.zeta_fit_slope_per_rad * c.amplitude_rad;
             let expected = law.equivalent_linear(c.amplitude_rad, u) / critical;
-            let err = c.zeta / expected - 1.0;
-            eprintln!(
-                "{kn} kn: cycle at {:.1} s, amplitude {:.2}°: ζ {:.4}, ζ_eq {:.4} ({:+.1} %)",
-                c.t_start_s,
-                c.amplitude_rad.to_degrees(),
-                c.zeta,
-                expected,
-                100.0 * err
-            );
+            let err = (c.zeta - background) / expected - 1.0;
+            if i % 8 == 0 {
+                eprintln!(
+                    "{kn} kn: cycle at {:.0} s, amplitude {:.2}°: ζ {:.4} − background {:.4} = {:.4}; ζ_eq {:.4} ({:+.1} %)",
+                    c.t_start_s,
+                    c.amplitude_rad.to_degrees(),
+                    c.zeta,
+                    background,
+                    c.zeta - background,
+                    expected,
+                    100.0 * err
+                );
+            }
             worst = worst.max(err.abs());
         }
+        eprintln!(
+            "{kn} kn: {} cycles, worst {:+.1} %",
+            metrics.cycles.len(),
+            100.0 * worst
+        );
         assert!(worst < 0.10, "{kn} kn: worst {:.1} %", 100.0 * worst);
-        let summary = &o.summary.roll_damping;
-        assert_eq!(summary.model, "ikeda");
-        assert!((summary.zeta_eq[1].zeta - law.equivalent_linear(0.1745329, u) / critical).abs() < 1e-5);
+        let reported = &summary.roll_damping;
+        assert_eq!(reported.model, "ikeda");
+        let at_10 = law.equivalent_linear(10f64.to_radians(), u) / critical;
+        assert!((reported.zeta_eq[1].zeta - at_10).abs() < 1e-9);
     }
 }

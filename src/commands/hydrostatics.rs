@@ -4,8 +4,8 @@
 use std::path::Path;
 
 use super::CommandError;
-use crate::config::ship::ShipConfig;
 use crate::config::ship::RollModel;
+use crate::config::ship::ShipConfig;
 use crate::error::ConfigError;
 use crate::forces::roll_damping::{IkedaSetup, REPORT_AMPLITUDES_DEG};
 use crate::hull::report::HydrostaticsReport;
@@ -109,7 +109,10 @@ impl RollDampingReport {
             "\nRoll damping, Ikeda's method (original components; docs/CONVENTIONS.md § Roll damping)"
         );
         let model = if self.roll_model == "linear" {
-            format!("linear, zeta {:.3} (Ikeda shown for comparison)", self.linear_zeta)
+            format!(
+                "linear, zeta {:.3} (Ikeda shown for comparison)",
+                self.linear_zeta
+            )
         } else {
             "ikeda".to_string()
         };
@@ -131,14 +134,23 @@ impl RollDampingReport {
         );
         let _ = writeln!(
             t,
-            "  {:>6} {:>6} | {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} | {:>7} {:>7}",
-            "U kn", "phi deg", "zeta_F", "zeta_E", "zeta_L", "zeta_W", "zeta_BKN", "zeta_BKH", "sum", "law"
+            "  {:>5} {:>7} | {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} | {:>7} {:>7}",
+            "U kn",
+            "phi deg",
+            "zeta_F",
+            "zeta_E",
+            "zeta_L",
+            "zeta_W",
+            "zeta_BKN",
+            "zeta_BKH",
+            "sum",
+            "law"
         );
         for r in &self.rows {
             let c = &r.components;
             let _ = writeln!(
                 t,
-                "  {:>6.1} {:>6.1} | {:>7.4} {:>7.4} {:>7.4} {:>7.4} {:>7.4} {:>7.4} | {:>7.4} {:>7.4}",
+                "  {:>5.1} {:>7.1} | {:>8.4} {:>8.4} {:>8.4} {:>8.4} {:>8.4} {:>8.4} | {:>7.4} {:>7.4}",
                 r.speed_kn,
                 r.amplitude_deg,
                 c.friction / critical,

@@ -23,8 +23,7 @@ use std::f64::consts::PI;
 use super::Force6;
 use crate::hull::Hull;
 use crate::hydro::ikeda::{
-    BilgeKeels, IkedaComponents, IkedaParticulars, IkedaShip, eddy_speed_factor,
-    wave_speed_factor,
+    BilgeKeels, IkedaComponents, IkedaParticulars, IkedaShip, eddy_speed_factor, wave_speed_factor,
 };
 use nalgebra::Vector6;
 
@@ -95,7 +94,11 @@ impl Damping {
         };
         let critical = 2.0 * omega_rad_s * inertia_kg_m2;
         RollDampingSummary {
-            model: if self.roll_ikeda.is_some() { "ikeda" } else { "linear" },
+            model: if self.roll_ikeda.is_some() {
+                "ikeda"
+            } else {
+                "linear"
+            },
             speed_kn: crate::units::m_s_to_knots(speed_m_s),
             zeta_eq: REPORT_AMPLITUDES_DEG
                 .iter()
@@ -328,7 +331,6 @@ impl IkedaSetup {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -379,7 +381,7 @@ mod tests {
             wave_in_radiation_memory: false,
         };
         let (b1, b2) = law.coefficients(0.0);
-        assert_relative_eq!(b1, 1.0e6 + 3.0e6, max_relative = 1e-4);
+        assert_relative_eq!(b1, 1.0e6 + 3.0e6, max_relative = 1e-12);
         assert_relative_eq!(b2, 1.0e5 + 2.0e9, max_relative = 1e-12);
         let (b1u, b2u) = law.coefficients(8.0);
         assert!(b1u > b1 + 7.0e6 * 8.0 * 0.99 && b2u < 0.2 * b2);
@@ -389,7 +391,7 @@ mod tests {
         }
         .with_wave_radiation_from_memory();
         let (m1, _) = d.roll_coefficients(0.0);
-        assert!((m1 - 1.0e6).abs() < 1e-4 * 3.0e6);
+        assert_relative_eq!(m1, 1.0e6, max_relative = 1e-12);
         assert_eq!(d.roll_coefficients(-2.0), d.roll_coefficients(0.0));
         let nu = Vector6::new(8.0, 0.0, 0.0, 0.05, 0.0, 0.0);
         let (c1, c2) = d.roll_coefficients(8.0);

@@ -40,7 +40,9 @@
 //! engine the strip theory's b₄₄(ω) about G, [`super::strip`]; Ikeda's speed
 //! correction, Himeno 1981 §4.2, ITTC 2011 §2.2.1):
 //! B_W/B_W0 = ½{A₂ + 1 + (A₂ − 1) tanh[20(τ − 0.3)] + (2A₁ − A₂ − 1) e^{−150(τ−0.25)²}},
-//! τ = ωU/g, ξ_d = ω²d/g, A₁ = 1 + ξ_d^{−1.2} e^{−2ξ_d}, A₂ = 0.5 + ξ_d^{−1} e^{−2ξ_d}.
+//! τ = ωU/g, ξ_d = ω²d/g, A₁ = 1 + ξ_d^{−1.2} e^{−2ξ_d}, A₂ = 0.5 + ξ_d^{−1} e^{−2ξ_d},
+//! divided by its value at τ = 0 (so that B_W(0) = B_W0 exactly; a change of 0.14 % for
+//! the RoPax, [`wave_speed_factor`]).
 //!
 //! **Bilge keels** (Ikeda, Komatsu, Himeno & Tanaka 1976; ITTC 2011 §2.2.5.1), from the
 //! section at the keels' centre, keels of length l_BK and breadth b_BK on each side at
@@ -215,9 +217,8 @@ impl LewisSection {
         let f2 = 0.5 * (1.0 - (PI * sigma).cos())
             - 1.5 * (1.0 - (-5.0 * (1.0 - sigma)).exp()) * (PI * sigma).sin().powi(2);
         let rd = f1 * self.bilge_radius_m() / d;
-        let c_r = (r_max / d).powi(2)
-            * cp
-            * ((1.0 - rd) * (1.0 - og_d - rd) + f2 * (h0 - rd).powi(2));
+        let c_r =
+            (r_max / d).powi(2) * cp * ((1.0 - rd) * (1.0 - og_d - rd) + f2 * (h0 - rd).powi(2));
         c_r.max(0.0)
     }
 }
@@ -259,8 +260,8 @@ pub fn bilge_keel_damping(
     let sigma = section.area_coefficient;
     let big_r = section.bilge_radius_m();
     let (w, phi, b) = (omega_rad_s, amplitude_rad.max(1e-6), breadth_m);
-    let r = d * ((h0 - 0.293 * big_r / d).powi(2) + (1.0 - og_m / d - 0.293 * big_r / d).powi(2))
-        .sqrt();
+    let r = d
+        * ((h0 - 0.293 * big_r / d).powi(2) + (1.0 - og_m / d - 0.293 * big_r / d).powi(2)).sqrt();
     let f = 1.0 + 0.3 * (-160.0 * (1.0 - sigma)).exp();
     let kc_term = 22.5 * b / (PI * r * phi * f);
     let c_d = kc_term + 2.4;
@@ -301,8 +302,10 @@ pub fn bilge_keel_damping(
 }
 
 /// Ikeda's speed correction of the wave damping, B_W(U)/B_W0 (module docs), for roll
-/// frequency `omega_rad_s`, speed `speed_m_s` and draught `draught_m`. 1 (to 10⁻⁴) at
-/// U = 0.
+/// frequency `omega_rad_s`, speed `speed_m_s` and draught `draught_m`, divided by its
+/// value at U = 0 so that it is exactly 1 at rest (the formula as published gives
+/// 1 + ½(2A₁ − A₂ − 1)e^{−9.375} + O(e^{−12}) there: 1.0014 for the RoPax's ξ_d = 0.068,
+/// 1.00005 for ξ_d = 0.4).
 #[must_use]
 pub fn wave_speed_factor(omega_rad_s: f64, speed_m_s: f64, draught_m: f64, g_m_s2: f64) -> f64 {
     let tau = omega_rad_s * speed_m_s.abs() / g_m_s2;
@@ -310,10 +313,13 @@ pub fn wave_speed_factor(omega_rad_s: f64, speed_m_s: f64, draught_m: f64, g_m_s
     let e = (-2.0 * xi).exp();
     let a1 = 1.0 + xi.powf(-1.2) * e;
     let a2 = 0.5 + e / xi;
-    0.5 * (a2
-        + 1.0
-        + (a2 - 1.0) * (20.0 * (tau - 0.3)).tanh()
-        + (2.0 * a1 - a2 - 1.0) * (-150.0 * (tau - 0.25).powi(2)).exp())
+    let ikeda = |tau: f64| {
+        0.5 * (a2
+            + 1.0
+            + (a2 - 1.0) * (20.0 * (tau - 0.3)).tanh()
+            + (2.0 * a1 - a2 - 1.0) * (-150.0 * (tau - 0.25).powi(2)).exp())
+    };
+    ikeda(tau) / ikeda(0.0)
 }
 
 /// Ikeda's reduction of the eddy damping with speed,
@@ -537,7 +543,12 @@ impl IkedaShip {
         let (w, nu) = (omega_rad_s, self.nu_m2_s);
         let r = self.friction_radius_m();
         let turbulent = 0.00814 * (r * r * amplitude_rad * amplitude_rad * w / nu).powf(0.386);
-        let b0 = 0.787 * self.rho_kg_m3 * self.wetted_surface_m2 * r * r * (w * nu).sqrt()
+        let b0 = 0.787
+            * self.rho_kg_m3
+            * self.wetted_surface_m2
+            * r
+            * r
+            * (w * nu).sqrt()
             * (1.0 + turbulent);
         b0 * (1.0 + 4.1 * speed_m_s.abs() / (w * self.lpp_m))
     }
@@ -578,7 +589,13 @@ impl IkedaShip {
         };
         let k_n = 2.0 * PI * d / l + kappa * (4.1 * b / l - 0.045);
         let (l_o, l_r) = (0.3 * d, 0.5 * d);
-        0.5 * self.rho_kg_m3 * l * d * speed_m_s.abs() * k_n * l_o * l_r
+        0.5 * self.rho_kg_m3
+            * l
+            * d
+            * speed_m_s.abs()
+            * k_n
+            * l_o
+            * l_r
             * (1.0 - 1.4 * og / l_r + 0.7 * og * og / (l_o * l_r))
     }
 
@@ -666,8 +683,8 @@ mod tests {
     /// (0.04K)²/(1+(0.04K)²) → 0 as U grows (and ½ at K = 25).
     #[test]
     fn inv_speed_limits() {
-        assert!((wave_speed_factor(0.33, 0.0, 6.1, 9.81) - 1.0).abs() < 1e-4);
-        assert!((wave_speed_factor(1.0, 0.0, 3.0, 9.81) - 1.0).abs() < 1e-4);
+        assert_eq!(wave_speed_factor(0.33, 0.0, 6.1, 9.81), 1.0);
+        assert_eq!(wave_speed_factor(1.0, 0.0, 3.0, 9.81), 1.0);
         assert_relative_eq!(eddy_speed_factor(0.5, 0.0, 100.0), 1.0);
         // K = ωL/U = 25 ⇒ 0.04 K = 1 ⇒ ½.
         assert_relative_eq!(eddy_speed_factor(0.5, 0.5 * 100.0 / 25.0, 100.0), 0.5);
