@@ -3,7 +3,7 @@
 //! WAMIT-format and ShipX Veres files, strip-theory wave excitation, the documented
 //! estimate of the constant added-mass matrix used until a∞ comes from the data, and
 //! the linear frequency-domain response (motion RAOs) with the interpolation of the data
-//! in frequency and heading, and Ikeda's roll damping components ([`ikeda`]).
+//! in frequency and heading, and Ikeda's roll damping components ([`ikeda`](crate::hydro::ikeda)).
 
 pub mod coefficients;
 pub mod estimate;
