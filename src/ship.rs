@@ -11,7 +11,10 @@ use crate::error::{ConfigError, HydrostaticsError, SimError, WaveForceError};
 use crate::forces::calm_water::CalmWaterForces;
 use crate::forces::froude_krylov::{CalmPosition, WettedHull};
 use crate::forces::hydrostatic::HydrostaticForce;
-use crate::forces::manoeuvring::{CrossFlowStrip, LinearDerivatives, ManoeuvringHull};
+use crate::forces::manoeuvring::{
+    CrossFlowStrip, LOW_FREQUENCY_TIME_CONSTANT_S, LinearDerivatives, LowFrequencyVelocity,
+    ManoeuvringHull, ManoeuvringVelocity,
+};
 use crate::forces::propeller::Propeller;
 use crate::forces::resistance::{Resistance, ResistanceCurve};
 use crate::forces::roll_damping::Damping;
@@ -167,6 +170,8 @@ impl Ship {
             damping: damping(cfg, &afloat, &props),
             hydrostatic: afloat.hydrostatic,
             rho_kg_m3: rho,
+            manoeuvring_velocity: ManoeuvringVelocity::default(),
+            low_frequency: LowFrequencyVelocity::new(LOW_FREQUENCY_TIME_CONSTANT_S),
         };
         let gm = afloat.gm_t_m;
         Ok(Ship {

@@ -15,6 +15,7 @@ mod reference_data;
 mod reference_hydrostatics;
 mod reference_s175;
 mod seaway;
+mod steady_turn;
 mod study;
 mod surge_radiation;
 mod waves;

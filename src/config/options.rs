@@ -88,6 +88,37 @@ impl EquationsOfMotion {
     }
 }
 
+/// Which velocities the manoeuvring hull forces are evaluated on (key
+/// `manoeuvring_velocity`; [`crate::forces::manoeuvring`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ManoeuvringVelocity {
+    /// The total body velocities u, v, r, as the seed's Y_man = Y_v v + Y_r r.
+    Total,
+    /// Their low-frequency part: a causal second-order low-pass of u, v, r
+    /// ([`crate::forces::manoeuvring::LowFrequencyVelocity`]); goes beyond the seed
+    /// (the default).
+    #[default]
+    LowFrequency,
+}
+
+impl ManoeuvringVelocity {
+    /// The key `manoeuvring_velocity`: `"low_frequency"` (the default) or `"total"`.
+    ///
+    /// # Errors
+    /// [`ConfigError::OutOfRange`] for any other name.
+    pub fn from_key(c: &Checker, name: Option<&str>) -> Result<Self, ConfigError> {
+        match name {
+            None | Some("low_frequency") => Ok(Self::LowFrequency),
+            Some("total") => Ok(Self::Total),
+            Some(other) => Err(c.error(
+                "manoeuvring_velocity",
+                format!("\"{other}\""),
+                "\"low_frequency\" or \"total\"",
+            )),
+        }
+    }
+}
+
 impl MemoryStages {
     /// The key `memory_stages`: `"interpolated"` (the default), `"stage_velocity"` or
     /// `"frozen"`.

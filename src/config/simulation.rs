@@ -8,7 +8,9 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::check::Checker;
-use super::options::{EquationsOfMotion, FroudeKrylovPath, MemoryModel, MemoryStages};
+use super::options::{
+    EquationsOfMotion, FroudeKrylovPath, ManoeuvringVelocity, MemoryModel, MemoryStages,
+};
 use super::sea::{RawWaves, SeaState};
 use super::ship::ShipConfig;
 use super::toml_file::{FileKind, parse_toml_as, read_config_input};
@@ -63,6 +65,9 @@ pub struct RawSimulation {
     /// Coriolis terms of the equations of motion: `"seed"` (default) or
     /// `"full_added_mass_coriolis"`.
     pub equations_of_motion: Option<String>,
+    /// Velocities of the manoeuvring hull forces: `"low_frequency"` (default) or
+    /// `"total"`.
+    pub manoeuvring_velocity: Option<String>,
     /// The manoeuvre.
     pub manoeuvre: RawManoeuvre,
     /// The sea (absent: the calm-water model without radiation memory).
@@ -203,6 +208,8 @@ pub struct SimulationConfig {
     pub seaway: Option<SeawayConfig>,
     /// The equations of motion (calm water and waves).
     pub equations_of_motion: EquationsOfMotion,
+    /// The velocities the manoeuvring hull forces are evaluated on.
+    pub manoeuvring_velocity: ManoeuvringVelocity,
 }
 
 /// The longest run accepted, s (one week): a longer one is a typo.
@@ -230,8 +237,11 @@ impl SimulationConfig {
         let seaway = raw.seaway(&c, timing.dt_s, timing.duration_s)?;
         let equations_of_motion =
             EquationsOfMotion::from_key(&c, raw.equations_of_motion.as_deref())?;
+        let manoeuvring_velocity =
+            ManoeuvringVelocity::from_key(&c, raw.manoeuvring_velocity.as_deref())?;
         Ok(Self {
             equations_of_motion,
+            manoeuvring_velocity,
             path: path.to_path_buf(),
             seaway,
             ship,

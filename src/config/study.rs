@@ -18,6 +18,7 @@
 //! memory_s = 60.0              # radiation memory (default: the kernels' own)
 //! memory_model = "convolution"  # or "state_space" (default "convolution")
 //! equations_of_motion = "seed"  # or "full_added_mass_coriolis" (default "seed")
+//! manoeuvring_velocity = "low_frequency"  # or "total" (default "low_frequency")
 //! roll_disturbance_deg = 0.02  # symmetry-breaking roll moment, std as a static heel,
 //!                              # in [0, 1] degrees (default 0.02; 0 switches it off)
 //! output = "../results/polar"  # study folder, relative to this file like `ship`
@@ -54,7 +55,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::check::Checker;
-use super::options::{EquationsOfMotion, FroudeKrylovPath, MemoryModel};
+use super::options::{EquationsOfMotion, FroudeKrylovPath, ManoeuvringVelocity, MemoryModel};
 use super::sea::{RawWaves, SeaState};
 use super::toml_file::{FileKind, parse_toml_as, read_config_input};
 use crate::error::ConfigError;
@@ -165,6 +166,8 @@ pub struct RawStudy {
     pub memory_model: Option<String>,
     /// Equations of motion: `"seed"` or `"full_added_mass_coriolis"`.
     pub equations_of_motion: Option<String>,
+    /// Manoeuvring hull velocities: `"low_frequency"` or `"total"`.
+    pub manoeuvring_velocity: Option<String>,
     /// Symmetry-breaking roll moment, standard deviation as a static heel, degrees.
     pub roll_disturbance_deg: Option<f64>,
     /// Study folder, relative to the study file.
@@ -275,6 +278,8 @@ pub struct StudyConfig {
     pub memory_model: MemoryModel,
     /// Equations of motion of every run.
     pub equations_of_motion: EquationsOfMotion,
+    /// The velocities of the manoeuvring hull forces of every run.
+    pub manoeuvring_velocity: ManoeuvringVelocity,
     /// Symmetry-breaking roll moment of each run, standard deviation as a static heel,
     /// rad (0: none), seeded with the run's seed.
     pub roll_disturbance_rad: f64,
@@ -422,6 +427,8 @@ impl RawStudy {
         let memory_model = MemoryModel::from_key(&c, self.memory_model.as_deref())?;
         let equations_of_motion =
             EquationsOfMotion::from_key(&c, self.equations_of_motion.as_deref())?;
+        let manoeuvring_velocity =
+            ManoeuvringVelocity::from_key(&c, self.manoeuvring_velocity.as_deref())?;
         let memory_s = match self.memory_s {
             Some(m) => Some(c.in_open_closed("memory_s", m, 0.0, 600.0, "s")?),
             None => None,
@@ -458,6 +465,7 @@ impl RawStudy {
             memory_s,
             memory_model,
             equations_of_motion,
+            manoeuvring_velocity,
             roll_disturbance_rad,
             output: self
                 .output

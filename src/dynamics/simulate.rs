@@ -7,6 +7,7 @@
 
 use crate::dynamics::mass_matrix::{EquationsOfMotion, MassMatrix};
 use crate::dynamics::rk4::Rk4;
+use crate::forces::manoeuvring::ManoeuvringVelocity;
 use crate::forces::seaway::ShipForces;
 use crate::forces::{Actuators, ForceModel};
 use crate::state::State;
@@ -61,6 +62,14 @@ impl Simulator<ShipForces> {
     pub fn with_equations_of_motion(mut self, equations: EquationsOfMotion) -> Self {
         self.mass.equations = equations;
         self.forces.set_equations_of_motion(equations);
+        self
+    }
+
+    /// The same simulator with the manoeuvring hull forces evaluated on the velocities
+    /// `choice` says ([`crate::forces::manoeuvring`]).
+    #[must_use]
+    pub fn with_manoeuvring_velocity(mut self, choice: ManoeuvringVelocity) -> Self {
+        self.forces.calm.set_manoeuvring_velocity(choice);
         self
     }
 }

@@ -3,7 +3,9 @@
 //! and damping. Later contributions (waves, radiation memory) are added beside these.
 
 use super::hydrostatic::HydrostaticForce;
-use super::manoeuvring::ManoeuvringHull;
+use super::manoeuvring::{
+    LOW_FREQUENCY_TIME_CONSTANT_S, LowFrequencyVelocity, ManoeuvringHull, ManoeuvringVelocity,
+};
 use super::propeller::Propeller;
 use super::resistance::Resistance;
 use super::roll_damping::Damping;
@@ -28,6 +30,12 @@ pub struct CalmWaterForces {
     pub damping: Damping,
     /// Water density, kg/m³.
     pub rho_kg_m3: f64,
+    /// Which velocities the manoeuvring hull forces see.
+    pub manoeuvring_velocity: ManoeuvringVelocity,
+    /// The low-frequency part of u, v, r (used with
+    /// [`ManoeuvringVelocity::LowFrequency`]; its state changes only in
+    /// [`ForceModel::advance`]).
+    pub low_frequency: LowFrequencyVelocity,
 }
 
 impl CalmWaterForces {
@@ -42,7 +50,16 @@ impl CalmWaterForces {
             manoeuvring: None,
             damping: Damping::default(),
             rho_kg_m3: self.rho_kg_m3,
+            manoeuvring_velocity: self.manoeuvring_velocity,
+            low_frequency: LowFrequencyVelocity::new(LOW_FREQUENCY_TIME_CONSTANT_S),
         }
+    }
+
+    /// Evaluate the manoeuvring hull forces on the velocities `choice` says, the
+    /// filter restarted.
+    pub fn set_manoeuvring_velocity(&mut self, choice: ManoeuvringVelocity) {
+        self.manoeuvring_velocity = choice;
+        self.low_frequency = LowFrequencyVelocity::new(self.low_frequency.time_constant_s);
     }
 }
 
@@ -69,7 +86,10 @@ impl CalmWaterForces {
             total += p.force(&p.operate(nu[0], nu[5], n, self.rho_kg_m3));
         }
         if let Some(m) = &self.manoeuvring {
-            total += m.force(nu);
+            total += match self.manoeuvring_velocity {
+                ManoeuvringVelocity::Total => m.force(nu),
+                ManoeuvringVelocity::LowFrequency => m.force(&self.low_frequency.apply(nu)),
+            };
         }
         total += self.damping.force(nu);
         total
@@ -80,5 +100,11 @@ impl ForceModel for CalmWaterForces {
     fn evaluate(&self, state: &State, actuators: &Actuators, t_s: f64) -> Force6 {
         self.hydrostatic.evaluate(state, actuators, t_s)
             + self.without_hydrostatics(state, actuators, t_s)
+    }
+
+    fn advance(&mut self, t_s: f64, state: &State) {
+        if self.manoeuvring_velocity == ManoeuvringVelocity::LowFrequency {
+            self.low_frequency.advance(t_s, &state.nu);
+        }
     }
 }

@@ -16,6 +16,24 @@
 //! which dominates at large drift and in the steady turn.
 //! Heel: the side force acts at body depth z_H below the CG, K = −z_H Y.
 //!
+//! ## Low-frequency velocities (beyond the seed)
+//! These forces are low-frequency physics: derivatives from captive tests at steady
+//! drift and yaw, cross-flow drag of a steady cross flow, U = √(u² + v²). Evaluated on
+//! the wave-frequency sway and yaw velocities (as the seed's Y_man = Y_v v + Y_r r on the
+//! total v does) they add a second, viscous-lift damping to the radiation damping that
+//! the Cummins memory already gives at those frequencies, and their products
+//! (|v| v, U v, and at the lever z_H in roll) force roll at difference frequencies,
+//! among them the natural roll frequency: at zero speed in beam seas the roll std came
+//! out 2.6 times linear theory at Hs 1 m (issue 21). With
+//! [`ManoeuvringVelocity::LowFrequency`] (key `manoeuvring_velocity`, the default) the
+//! forces are evaluated on the low-frequency part of u, v, r, the output of the causal
+//! filter [`LowFrequencyVelocity`] advanced once per accepted step, as in the two-time-
+//! scale (low-frequency manoeuvring + wave-frequency seakeeping) separation of unified
+//! manoeuvring–seakeeping models: the manoeuvring model driven by the slowly varying
+//! velocities, the wave-frequency motions left to the radiation model (Fossen 2005;
+//! Skejic & Faltinsen 2008). In a steady turn the filter passes the velocities
+//! unchanged, so the steady turn is the same with either setting.
+//!
 //! When the derivatives are not given, Clarke's regression on the main dimensions:
 //! Y′ᵥ = −π(T/L)²(1 + 0.40 C_B B/T), Y′ᵣ = −π(T/L)²(−0.5 + 2.2 B/L − 0.080 B/T),
 //! N′ᵥ = −π(T/L)²(0.5 + 2.4 T/L), N′ᵣ = −π(T/L)²(0.25 + 0.039 B/T − 0.56 B/L).
@@ -25,11 +43,87 @@
 //!   design using linear theory", Trans. RINA 125 (1983) 45–68.
 //! - T. I. Fossen, *Handbook of Marine Craft Hydrodynamics and Motion Control*, 2011,
 //!   §6.4 (C_A and the Munk moment), §7.1 (cross-flow drag).
+//! - T. I. Fossen, "A nonlinear unified state-space model for ship maneuvering and
+//!   control in a seaway", Int. J. Bifurcation and Chaos 15 (2005) 2717–2746 (the
+//!   low-frequency / wave-frequency separation of ship models).
+//! - R. Skejic, O. M. Faltinsen, "A unified seakeeping and maneuvering analysis of ships
+//!   in regular waves", J. Mar. Sci. Technol. 13 (2008) 371–394 (two time scales).
 
 use nalgebra::Vector6;
 
 use super::Force6;
 use crate::config::options::EquationsOfMotion;
+pub use crate::config::options::ManoeuvringVelocity;
+
+/// Time constant τ of each of the two first-order stages of [`LowFrequencyVelocity`], s.
+/// The cascade H(s) = 1/(1 + τ s)² passes |H| = 1/(1 + (ωτ)²): 0.52 at the RoPax's
+/// natural roll frequency (0.33 rad/s), 0.15 at 0.8 rad/s and 0.09 at 1.06 rad/s (the
+/// peak of the seed's sea, T1 5.9 s), so a product of two wave-frequency velocities
+/// is cut to 1–2 %; its delay at low frequency, 2τ = 6 s, is a third of the sway and
+/// yaw time constants of the hull (about 17 s for the RoPax at 16.5 kn).
+pub const LOW_FREQUENCY_TIME_CONSTANT_S: f64 = 3.0;
+
+/// The low-frequency part of the manoeuvring velocities (u, v, r): two first-order
+/// low-pass stages in cascade, y₁' = (x − y₁)/τ, y₂' = (y₁ − y₂)/τ, body axes, m/s and
+/// rad/s, discretised exactly for a velocity held over each step
+/// (y ← y + (1 − e^{−Δt/τ})(x − y)). Advanced once per accepted step
+/// ([`LowFrequencyVelocity::advance`]); started at the first accepted state, so a run
+/// that starts in a steady state stays in it. Allocation-free.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LowFrequencyVelocity {
+    /// τ of each stage, s.
+    pub time_constant_s: f64,
+    first: [f64; 3],
+    second: [f64; 3],
+    last_t_s: f64,
+    started: bool,
+}
+
+impl LowFrequencyVelocity {
+    /// A filter with stage time constant `time_constant_s`, not started.
+    #[must_use]
+    pub fn new(time_constant_s: f64) -> Self {
+        Self {
+            time_constant_s,
+            first: [0.0; 3],
+            second: [0.0; 3],
+            last_t_s: 0.0,
+            started: false,
+        }
+    }
+
+    /// Take in the accepted body velocities `nu` at `t_s` (the first call sets both
+    /// stages to them).
+    pub fn advance(&mut self, t_s: f64, nu: &Vector6<f64>) {
+        let x = [nu[0], nu[1], nu[5]];
+        if !self.started {
+            self.first = x;
+            self.second = x;
+            self.started = true;
+        } else {
+            let dt = (t_s - self.last_t_s).max(0.0);
+            let alpha = 1.0 - (-dt / self.time_constant_s).exp();
+            for ((first, second), x) in self.first.iter_mut().zip(&mut self.second).zip(x) {
+                *first += alpha * (x - *first);
+                *second += alpha * (*first - *second);
+            }
+        }
+        self.last_t_s = t_s;
+    }
+
+    /// `nu` with u, v, r replaced by their low-frequency part (unchanged before the
+    /// first accepted state).
+    #[must_use]
+    pub fn apply(&self, nu: &Vector6<f64>) -> Vector6<f64> {
+        let mut out = *nu;
+        if self.started {
+            out[0] = self.second[0];
+            out[1] = self.second[1];
+            out[5] = self.second[2];
+        }
+        out
+    }
+}
 
 /// Non-dimensional linear manoeuvring derivatives (Clarke normalisation).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -143,6 +237,34 @@ mod tests {
     use crate::dynamics::mass_matrix::MassMatrix;
     use approx::assert_relative_eq;
     use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+    /// The filter: a constant input passes unchanged; a sinusoid at ω comes out with
+    /// the amplitude 1/(1 + (ωτ)²) of the continuous cascade (to the discretisation).
+    #[test]
+    fn val_low_frequency_velocity_gain() {
+        let tau = LOW_FREQUENCY_TIME_CONSTANT_S;
+        let mut f = LowFrequencyVelocity::new(tau);
+        let nu = Vector6::new(8.0, -0.5, 0.0, 0.0, 0.0, 0.01);
+        for k in 0..100 {
+            f.advance(0.05 * f64::from(k), &nu);
+        }
+        assert_eq!(f.apply(&nu), nu);
+        for omega in [0.05, 0.33, 1.0] {
+            let mut f = LowFrequencyVelocity::new(tau);
+            let dt = 0.01;
+            let mut peak = 0.0f64;
+            for k in 0..200_000 {
+                let t = dt * f64::from(k);
+                let x = Vector6::new(0.0, (omega * t).sin(), 0.0, 0.0, 0.0, 0.0);
+                f.advance(t, &x);
+                if t > 150.0 {
+                    peak = peak.max(f.apply(&x)[1].abs());
+                }
+            }
+            let expect = 1.0 / (1.0 + (omega * tau).powi(2));
+            assert_relative_eq!(peak, expect, max_relative = 0.01);
+        }
+    }
 
     #[test]
     fn val_clarke_regression_by_hand() {

@@ -452,6 +452,7 @@ impl ForceModel for ShipForces {
     }
 
     fn advance(&mut self, t_s: f64, state: &State) {
+        self.calm.advance(t_s, state);
         if let Some(sea) = &mut self.sea {
             sea.advance(t_s, state);
         }

@@ -204,7 +204,8 @@ impl SpeedModel {
                 rk4,
                 capsize_roll_rad: config.capsize_roll_rad,
             }
-            .with_equations_of_motion(config.equations_of_motion),
+            .with_equations_of_motion(config.equations_of_motion)
+            .with_manoeuvring_velocity(config.manoeuvring_velocity),
             seaway: Some(SeawaySetup {
                 model: self.model.clone(),
                 waves,

@@ -95,7 +95,8 @@ impl Simulation {
                         rk4,
                         capsize_roll_rad: config.capsize_roll_rad,
                     }
-                    .with_equations_of_motion(config.equations_of_motion),
+                    .with_equations_of_motion(config.equations_of_motion)
+                    .with_manoeuvring_velocity(config.manoeuvring_velocity),
                     config,
                     ship,
                     propeller_rps,

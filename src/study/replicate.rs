@@ -77,6 +77,7 @@ pub fn template(study: &StudyConfig, ship: &ShipConfig, speed_kn: f64) -> Simula
             roll_disturbance_seed: 0,
         }),
         equations_of_motion: study.equations_of_motion,
+        manoeuvring_velocity: study.manoeuvring_velocity,
     }
 }
 
