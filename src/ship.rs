@@ -153,7 +153,8 @@ impl Ship {
         let hull = closed_hull(cfg)?;
         let mut warnings = Vec::new();
         let afloat = afloat(cfg, &hull, &mut warnings)?;
-        let props = mass_properties(cfg, &hull, &afloat, &mut warnings)?;
+        let estimated = mass_properties(cfg, &hull, &afloat, &mut warnings)?;
+        let props = with_hydrodynamic_added_mass(cfg, &hull, estimated)?;
         let (rho, lcg, kg) = (cfg.rho_kg_m3, cfg.mass.lcg_m, cfg.mass.kg_m);
         let side_force_z = kg - cfg.manoeuvring.side_force_z_bl_m;
         let forces = CalmWaterForces {
@@ -494,6 +495,146 @@ fn mass_properties(
     let roll_inertia_total = ix + a44;
     let roll_period_s = (gm > 0.0)
         .then(|| std::f64::consts::TAU * (roll_inertia_total / (rho * g * volume * gm)).sqrt());
+    Ok(MassProperties {
+        added,
+        mass_matrix,
+        roll_inertia_total_kg_m2: roll_inertia_total,
+        roll_period_s,
+    })
+}
+
+/// The mass properties of the calm-water model on the hydrodynamic data of the wave
+/// model (issue 21: one data set for both): the entries of sway, heave, roll, pitch and
+/// yaw (and surge when the data radiate in surge) that the ship file does not give are
+/// the data's a∞, as in [`Ship::seaway_mass_matrix_of`]; roll takes a₄₄(ω_φ), the
+/// added mass at the natural roll frequency (what a∞ plus the memory give at ω_φ in
+/// waves; the calm-water model has no memory), with I_x = (I_x + a₄₄)_total − a₄₄(ω_φ)
+/// when `mass.roll_period_s` fixed the total, so the natural roll period is kept. The
+/// data are the built-in strip theory's (a∞ of the sections directly, a₄₄ at ω_φ) or
+/// the imported set's (a∞ given or fitted by the kernels, a₄₄ interpolated at ω_φ).
+fn with_hydrodynamic_added_mass(
+    cfg: &ShipConfig,
+    hull: &Hull,
+    props: MassProperties,
+) -> Result<MassProperties, ConfigError> {
+    use crate::config::ship::HydrodynamicsSource;
+    let path = cfg.path.as_path();
+    let fail = |e: &dyn std::fmt::Display| {
+        ConfigError::out_of_range(
+            path,
+            "hydrodynamics",
+            "as given",
+            format!("hydrodynamic data that give the added masses ({e})"),
+        )
+    };
+    let omega_roll = props
+        .roll_period_s
+        .filter(|t| t.is_finite())
+        .map(|t| std::f64::consts::TAU / t);
+    let a11 = props.added[(0, 0)];
+    let (a_inf, a44_roll, dofs): (Matrix6<f64>, Option<f64>, &[usize]) = match &cfg.hydrodynamics {
+        HydrodynamicsSource::Strip => {
+            let options = crate::hydro::frank::FrankOptions {
+                rho_kg_m3: cfg.rho_kg_m3,
+                g_m_s2: cfg.g_m_s2,
+                ..crate::hydro::frank::FrankOptions::default()
+            };
+            let model = crate::hydro::strip::StripModel::new(
+                hull,
+                cfg.draught_m,
+                cfg.mass.lcg_m,
+                cfg.mass.kg_m,
+                options,
+            )
+            .map_err(|e| fail(&e))?;
+            let a_inf = model.added_mass_inf(a11).map_err(|e| fail(&e))?;
+            let a44 = match omega_roll {
+                Some(w) => Some(
+                    model
+                        .radiation(&[w], 0.0, a11)
+                        .map_err(|e| fail(&e))?
+                        .added_mass[0][(3, 3)],
+                ),
+                None => None,
+            };
+            (a_inf, a44, &crate::forces::seaway::MEMORY_DOFS)
+        }
+        _ => {
+            let body = crate::hydro::source::FloatingBody {
+                hull,
+                draught_m: cfg.draught_m,
+                lcg_m: cfg.mass.lcg_m,
+                kg_m: cfg.mass.kg_m,
+                surge_added_mass_kg: a11,
+            };
+            let data =
+                crate::hydro::source::seaway_data(cfg, &body, 0.0, 0.0).map_err(|e| fail(&e))?;
+            let kernels = crate::hydro::retardation::RetardationKernels::compute(
+                &data.radiation,
+                Matrix6::zeros(),
+                crate::hydro::retardation::KernelOptions {
+                    dt_s: None,
+                    memory_s: None,
+                },
+            )
+            .map_err(|e| fail(&e))?;
+            let a44 = match omega_roll {
+                Some(w) => {
+                    let lo = data.radiation.omega_rad_s.first().copied().unwrap_or(0.0);
+                    Some(
+                        crate::hydro::rao::radiation_at(&data.radiation, w.max(lo))
+                            .map_err(|e| fail(&e))?
+                            .added_mass[(3, 3)],
+                    )
+                }
+                None => None,
+            };
+            (
+                kernels.added_mass_inf,
+                a44,
+                crate::forces::seaway::radiating_dofs(&data.radiation),
+            )
+        }
+    };
+    let am = &cfg.added_mass;
+    let given = |i: usize, j: usize| match (i.min(j), i.max(j)) {
+        (0, 0) => am.a11_kg.is_some(),
+        (1, 1) => am.a22_kg.is_some(),
+        (2, 2) => am.a33_kg.is_some(),
+        (3, 3) => am.a44_kg_m2.is_some(),
+        (4, 4) => am.a55_kg_m2.is_some(),
+        (5, 5) => am.a66_kg_m2.is_some(),
+        (1, 5) => am.a26_kg_m.is_some(),
+        (1, 3) => am.a24_kg_m != 0.0,
+        _ => false,
+    };
+    let mut added = props.added;
+    for &i in dofs {
+        for &j in dofs {
+            if !given(i, j) && (i, j) != (3, 3) {
+                added[(i, j)] = a_inf[(i, j)];
+            }
+        }
+    }
+    let base = &props.mass_matrix;
+    let mut inertia = base.inertia_kg_m2;
+    let from_period = matches!(cfg.mass.roll_inertia, RollInertia::Period { .. });
+    if let (Some(a44), false) = (a44_roll, given(3, 3)) {
+        if from_period {
+            let ix = props.roll_inertia_total_kg_m2 - a44;
+            if ix > 0.0 {
+                inertia[(0, 0)] = ix;
+                added[(3, 3)] = a44;
+            }
+        } else {
+            added[(3, 3)] = a44;
+        }
+    }
+    let mass_matrix = MassMatrix::new(base.mass_kg, inertia, added).map_err(|e| fail(&e))?;
+    let roll_inertia_total = inertia[(0, 0)] + added[(3, 3)];
+    let roll_period_s = props
+        .roll_period_s
+        .map(|t| t * (roll_inertia_total / props.roll_inertia_total_kg_m2).sqrt());
     Ok(MassProperties {
         added,
         mass_matrix,
