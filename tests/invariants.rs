@@ -153,8 +153,8 @@ fn inv_energy_conserved_without_damping() {
 }
 
 /// The seed's equations conserve the kinetic energy exactly when a₁₁ = a₂₂ and the
-/// motion stays in the horizontal plane: the RoPax's constant added masses with a₁₁ set
-/// to a₂₂ (a₂₄ = 0, so sway does not drive roll), hydrostatics only, released at
+/// motion stays in the horizontal plane: the RoPax's added masses with a₁₁ set to a₂₂
+/// and only a₂₆ off the diagonal (so sway and yaw do not drive roll), hydrostatics only, released at
 /// u = 6 m/s, v = 1 m/s, r = 0.02 rad/s. The velocity turns at the rate r without
 /// changing ½ νᵀ M ν (to 1e-9 over 600 s), and the motion stays plane (to the drift of the equilibrium itself). With the RoPax's
 /// own a₁₁ ≠ a₂₂ the kinetic energy changes, by the work of (a₂₂ − a₁₁) u v r.
@@ -162,14 +162,14 @@ fn inv_energy_conserved_without_damping() {
 fn inv_seed_equations_conserve_plane_kinetic_energy_for_equal_added_masses() {
     let ship = ropax();
     let base = &ship.mass_matrix;
-    assert_eq!(
-        base.added[(1, 3)],
-        0.0,
-        "the RoPax has no sway–roll added mass"
-    );
-    let mut equal = base.added;
+    // Only the diagonal and the sway–yaw coupling a₂₆ (no a₂₄, a₄₆, a₃₅), so that sway
+    // and yaw do not drive roll, heave or pitch.
+    let mut plane = nalgebra::Matrix6::from_diagonal(&base.added.diagonal());
+    plane[(1, 5)] = base.added[(1, 5)];
+    plane[(5, 1)] = base.added[(5, 1)];
+    let mut equal = plane;
     equal[(0, 0)] = equal[(1, 1)];
-    for (added, conserved) in [(equal, true), (base.added, false)] {
+    for (added, conserved) in [(equal, true), (plane, false)] {
         let mass = MassMatrix::new(base.mass_kg, base.inertia_kg_m2, added).unwrap();
         assert_eq!(mass.equations, EquationsOfMotion::Seed);
         let mut sim = Simulator {
