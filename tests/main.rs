@@ -19,6 +19,7 @@ mod reference_s175;
 mod roll_damping;
 mod seaway;
 mod speed_control;
+mod steady_turn;
 mod study;
 mod surge_radiation;
 mod waves;

@@ -8,7 +8,9 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::check::Checker;
-use super::options::{EquationsOfMotion, FroudeKrylovPath, MemoryModel, MemoryStages};
+use super::options::{
+    EquationsOfMotion, FroudeKrylovPath, ManoeuvringVelocity, MemoryModel, MemoryStages,
+};
 use super::propulsion::{Propulsion, RawPropulsion};
 use super::sea::{RawWaves, SeaState};
 use super::ship::ShipConfig;
@@ -64,6 +66,9 @@ pub struct RawSimulation {
     /// Coriolis terms of the equations of motion: `"seed"` (default) or
     /// `"full_added_mass_coriolis"`.
     pub equations_of_motion: Option<String>,
+    /// Velocities of the manoeuvring hull forces: `"low_frequency"` (default) or
+    /// `"total"`.
+    pub manoeuvring_velocity: Option<String>,
     /// The manoeuvre.
     pub manoeuvre: RawManoeuvre,
     /// How the propeller rate is set (default: the self-propulsion rate held).
@@ -208,6 +213,8 @@ pub struct SimulationConfig {
     pub equations_of_motion: EquationsOfMotion,
     /// How the propeller rate is set (`[propulsion]`; default [`Propulsion::Rpm`]).
     pub propulsion: Propulsion,
+    /// The velocities the manoeuvring hull forces are evaluated on.
+    pub manoeuvring_velocity: ManoeuvringVelocity,
 }
 
 /// The longest run accepted, s (one week): a longer one is a typo.
@@ -236,9 +243,12 @@ impl SimulationConfig {
         let equations_of_motion =
             EquationsOfMotion::from_key(&c, raw.equations_of_motion.as_deref())?;
         let propulsion = RawPropulsion::check(raw.propulsion.as_ref(), &c, Propulsion::Rpm)?;
+        let manoeuvring_velocity =
+            ManoeuvringVelocity::from_key(&c, raw.manoeuvring_velocity.as_deref())?;
         Ok(Self {
             equations_of_motion,
             propulsion,
+            manoeuvring_velocity,
             path: path.to_path_buf(),
             seaway,
             ship,
