@@ -27,8 +27,10 @@
 //!
 //! M T_f s³ + (M + d T_f) s² + (d + b K_p) s + b K_i = 0,
 //!
-//! and the three of T_f, K_p and K_i put all its poles at −ω_c (a triple real pole: the
-//! response to a step in r, ω_c³/(s + ω_c)³, has no overshoot in the linear range):
+//! and the three of T_f, K_p and K_i put all its poles at −ω_c (a triple real pole). The
+//! speed then answers a step in r as (T_f s + 1) ω_c³/(s + ω_c)³ (the log's V_f as
+//! ω_c³/(s + ω_c)³): y(x) = 1 − e^{−x}(1 + x + x²/2) + ω_c T_f x² e^{−x}/2 with
+//! x = ω_c t, without overshoot in the linear range since ω_c T_f < 1:
 //!
 //! T_f = 1/(3ω_c − d/M), K_p = (3ω_c² M T_f − d)/b, K_i = ω_c³ M T_f / b.
 //!
@@ -283,8 +285,9 @@ mod tests {
         );
     }
 
-    /// A step of the commanded speed on the linear plant: the response of the triple
-    /// pole, no overshoot beyond round-off, at 1 − (1 + x + x²/2) e^{−x} (x = ω_c t).
+    /// A step of the commanded speed on the linear plant: no overshoot beyond
+    /// round-off, the response of the triple pole with the log's zero,
+    /// 1 − (1 + x + x²/2) e^{−x} + ω_c T_f x² e^{−x}/2 (x = ω_c t).
     #[test]
     fn val_a_step_on_the_linear_plant_follows_the_triple_pole() {
         let p = plant();
@@ -301,7 +304,8 @@ mod tests {
         assert!(peak <= 0.1 * (1.0 + 1e-3), "overshoot {peak}");
         for t in [20.0, 50.0, 100.0] {
             let x: f64 = w * t;
-            let want = 0.1 * (1.0 - (1.0 + x + 0.5 * x * x) * (-x).exp());
+            let lead = w * g.gains().filter_s * 0.5 * x * x * (-x).exp();
+            let want = 0.1 * (1.0 - (1.0 + x + 0.5 * x * x) * (-x).exp() + lead);
             let got = u[(t / dt) as usize - 1] - p.speed_m_s;
             assert!(
                 (got - want).abs() < 2e-3 * 0.1 + 1e-4,
