@@ -146,9 +146,13 @@ impl Simulation {
         let sway_velocity = series(&|i| rec.nu[i][1]);
         let heave = series(&|i| rec.eta[i][2]);
         // The relative heading about its mean (unwrapped around the first sample).
-        let mu0 = rec.mu_rad[from];
+        let heading = |i: usize| rec.heading_rad[i].unwrap_or(f64::NAN);
+        let mu0 = heading(from);
+        if !mu0.is_finite() {
+            return Err(fail("the record has no wave heading".to_string()));
+        }
         let mu = series(&|i| {
-            mu0 + (rec.mu_rad[i] - mu0 + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+            mu0 + (heading(i) - mu0 + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
                 - std::f64::consts::PI
         });
         let mu_mean = mu.iter().sum::<f64>() / n as f64;
@@ -159,7 +163,10 @@ impl Simulation {
             });
         let speed = series(&|i| rec.nu[i][0].hypot(rec.nu[i][1]));
         let speed_mean = speed.iter().sum::<f64>() / n as f64;
-        let omega_roll = std::f64::consts::TAU / sw.natural_roll_period_s;
+        let omega_roll = std::f64::consts::TAU
+            / sw
+                .seaway_roll_period_s
+                .ok_or_else(|| fail("the ship has no roll period (GM ≤ 0)".to_string()))?;
         let u = self.config.speed_m_s;
         // The linear estimate over the recorded headings: the response variance at each
         // heading bin weighted by the time spent in it (quasi-static in μ, the free ship
