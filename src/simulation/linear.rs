@@ -164,8 +164,7 @@ impl Simulation {
         let speed = series(&|i| rec.nu[i][0].hypot(rec.nu[i][1]));
         let speed_mean = speed.iter().sum::<f64>() / n as f64;
         let omega_roll = std::f64::consts::TAU
-            / sw
-                .seaway_roll_period_s
+            / sw.seaway_roll_period_s
                 .ok_or_else(|| fail("the ship has no roll period (GM ≤ 0)".to_string()))?;
         let u = self.config.speed_m_s;
         // The linear estimate over the recorded headings: the response variance at each
