@@ -98,10 +98,10 @@ struct Stepped {
 
 impl Controller for Stepped {
     fn actuators(&mut self, t_s: f64, dt_s: f64, state: &State) -> Actuators {
-        if t_s >= self.step_s {
-            if let Some(g) = self.inner.governor_mut() {
-                g.target_m_s = self.target_m_s;
-            }
+        if t_s >= self.step_s
+            && let Some(g) = self.inner.governor_mut()
+        {
+            g.target_m_s = self.target_m_s;
         }
         self.inner.actuators(t_s, dt_s, state)
     }

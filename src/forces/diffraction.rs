@@ -89,7 +89,10 @@ impl ExcitationBySpeed {
             ));
         }
         tables.sort_by(|a, b| a.speed_m_s.total_cmp(&b.speed_m_s));
-        if tables.windows(2).any(|w| w[0].speed_m_s == w[1].speed_m_s) {
+        if tables
+            .windows(2)
+            .any(|w| w[0].speed_m_s.total_cmp(&w[1].speed_m_s).is_eq())
+        {
             return Err(DiffractionError::Speeds(
                 "two tables at one speed".to_string(),
             ));

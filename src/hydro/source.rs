@@ -282,7 +282,7 @@ pub fn seaway_data_at_speeds(
         data
     };
     tables.sort_by(|a, b| a.speed_m_s.total_cmp(&b.speed_m_s));
-    tables.dedup_by(|a, b| a.speed_m_s == b.speed_m_s);
+    tables.dedup_by(|a, b| a.speed_m_s.total_cmp(&b.speed_m_s).is_eq());
     Ok((data, tables))
 }
 
