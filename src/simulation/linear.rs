@@ -102,7 +102,7 @@ impl Simulation {
     /// Compare the recorded roll of `outcome` (this run's) after `transient_s` seconds
     /// with the linear estimate ([`Simulation::linear_seakeeping`]) at the run's approach
     /// speed over the recorded relative headings (the variances at each heading of
-    /// [`HEADING_BIN_DEG`] bins weighted by the time spent in the bin: a free ship at
+    /// `HEADING_BIN_DEG` bins weighted by the time spent in the bin: a free ship at
     /// zero speed turns slowly); the shares are within ±`band_fraction` of ω_φ.
     ///
     /// # Errors

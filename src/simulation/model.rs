@@ -235,7 +235,7 @@ impl SpeedModel {
 /// model, the name of the hydrodynamic data's source and a₄₄ at the natural roll
 /// frequency (kg·m²). The radiation (a∞, kernels)
 /// is the zero-speed data's ([`crate::forces::seaway`]); the excitation is computed at
-/// the speeds [`excitation_speeds_m_s`] (strip theory; Veres: the file's closest) or taken
+/// the speeds `excitation_speeds_m_s` (strip theory; Veres: the file's closest) or taken
 /// at zero speed (WAMIT), the model's `excitation` that at the approach speed, and the
 /// diffraction force is interpolated at the instantaneous speed.
 ///

@@ -54,7 +54,7 @@ pub struct Simulation {
     /// Propeller rate at the self-propulsion point of the approach speed, rev/s: held
     /// over the run without a governor, the governor's start with one.
     pub propeller_rps: f64,
-    /// The speed governor of the run (`None`: `propeller_rps` held; [`speed_governor`]).
+    /// The speed governor of the run (`None`: `propeller_rps` held; `speed_governor`).
     pub governor: Option<SpeedGovernor>,
     /// The wave model (`None`: calm-water model).
     pub seaway: Option<SeawaySetup>,
