@@ -68,8 +68,15 @@ fn val_wamit_box_mass_matrix_holds_the_imported_surge_added_mass() {
     let p = Simulation::from_file(&head_sea_run(&ship_path)).unwrap();
     let added = p.simulator.mass.added;
     let scale = a_inf[(0, 0)];
-    // The data differ from the estimate, and have a surge–pitch coupling.
-    assert!((ship.mass_matrix.added[(0, 0)] - scale).abs() > 0.1 * scale);
+    // The data differ from the estimate a₁₁ = 2.7ρ∇^{5/3}/L² (the ship's own mass matrix
+    // now carries the data's a∞ too, so the estimate is formed here), and have a
+    // surge–pitch coupling.
+    let estimate = 2.7 * 1025.0 * ship.volume_m3.powf(5.0 / 3.0) / ship.lpp_m.powi(2);
+    assert!(
+        (estimate - scale).abs() > 0.1 * scale,
+        "{estimate} vs {scale}"
+    );
+    assert!((ship.mass_matrix.added[(0, 0)] - scale).abs() <= 1e-9 * scale);
     assert!(a_inf[(0, 4)].abs() > 0.01 * scale);
     for j in 0..6 {
         for (a, b) in [(0, j), (j, 0)] {
