@@ -229,7 +229,9 @@ fn val_ropax_ikeda_limits_and_zeta_eq() {
 /// model at ζ = 0: the sway–roll coupling of the manoeuvring hull, the rudders and
 /// propellers, the heave and pitch damping; its ζ(A) line fitted over its cycles),
 /// against ζ_eq at that cycle's mean amplitude, within 10 % (the existing linear decay
-/// test's tolerance for the same analysis).
+/// test's tolerance for the same analysis), from the second half-cycle on (the first
+/// holds the release transient of heave and sway, in the bare decay as much as in this
+/// one).
 #[test]
 fn val_ikeda_roll_decay_matches_zeta_eq() {
     let dir = tempfile::tempdir().expect("temp dir");
@@ -265,12 +267,15 @@ fn val_ikeda_roll_decay_matches_zeta_eq() {
             metrics.cycles.len()
         );
         let mut worst: f64 = 0.0;
-        for (i, c) in metrics.cycles.iter().enumerate() {
+        // The first half-cycle holds the release transient (heave and sway start from the
+        // upright equilibrium): the bare decay's first ζ is 0.0029 against 0.0026 on its own
+        // fit line (+11 %), its next ones within 3 % of it, so the comparison starts at the second.
+        for (i, c) in metrics.cycles.iter().enumerate().skip(1) {
             let background =
                 bare.zeta_fit_intercept + bare.zeta_fit_slope_per_rad * c.amplitude_rad;
             let expected = law.equivalent_linear(c.amplitude_rad, u) / critical;
             let err = (c.zeta - background) / expected - 1.0;
-            if i % 8 == 0 {
+            if i % 8 == 1 {
                 eprintln!(
                     "{kn} kn: cycle at {:.0} s, amplitude {:.2}°: ζ {:.4} − background {:.4} = {:.4}; ζ_eq {:.4} ({:+.1} %)",
                     c.t_start_s,

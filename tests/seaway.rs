@@ -451,25 +451,29 @@ fn inv_same_seed_same_series_other_seed_differs() {
     );
 }
 
-/// A steep resonant beam sea (H 20 m, T 19 s = the roll period) capsizes the RoPax: the
-/// run ends cleanly with the flag and the time, the summary says so.
+/// A steep resonant beam sea (H 20 m, T 19 s = the roll period) rolls the RoPax past
+/// the run's capsize angle: the run ends cleanly with the flag and the time, the summary
+/// says so. The angle is set to 30° here: the RoPax's GZ hardens up to 40° (GZ/φ grows),
+/// and with the seed's equations of motion its largest roll in this sea is 34°
+/// (44° at H 28 m, T 18 s), short of the default 50°.
 #[test]
 fn inv_capsize_ends_the_run_with_flag_and_time() {
     let dir = tempfile::tempdir().unwrap();
     let p = prepare_inline(
         dir.path(),
-        "duration_s = 600.0\nwave_ramp_s = 40.0\n[manoeuvre]\ntype = \"free\"\n\
+        "duration_s = 600.0\nwave_ramp_s = 40.0\ncapsize_roll_deg = 30.0\n\
+         [manoeuvre]\ntype = \"free\"\n\
          [waves]\nspectrum = \"regular\"\nheight_m = 20.0\nperiod_s = 19.0\ndirection_deg = 90.0\n",
     );
     let o = p.run_to_end();
     match o.end {
-        RunEnd::Capsized { t_s } | RunEnd::Diverged { t_s } => {
+        RunEnd::Capsized { t_s } => {
             assert!(t_s > 0.0 && t_s < 600.0, "{t_s}");
             assert_eq!(o.summary.end_time_s, t_s);
-            assert!(o.summary.end == "capsized" || o.summary.end == "diverged");
+            assert_eq!(o.summary.end, "capsized");
             eprintln!("{}: at {t_s} s", o.summary.end);
         }
-        RunEnd::Completed | RunEnd::Interrupted { .. } => {
+        RunEnd::Completed | RunEnd::Interrupted { .. } | RunEnd::Diverged { .. } => {
             panic!("expected a capsize, roll max {:?}", o.summary.roll)
         }
     }
@@ -563,12 +567,16 @@ fn inv_seaway_mass_matrix_keeps_the_roll_period() {
     );
 }
 
-/// The state-space radiation memory against the convolution over the 1800 s seed case
-/// (issue 6): the significant roll amplitude 2σ_φ within 1 % of the convolution's.
-/// Printed, not asserted: the peak |roll| (a single extreme: 3 % apart with the
-/// kernels' own memory length, 0.3 % at 60 s), the pointwise difference and the heading
-/// after five turns — the two series drift apart in the second half of the run, as a
-/// turning ship in irregular waves amplifies any small difference in its track.
+/// The state-space radiation memory against the convolution in the seed case (issue 6):
+/// over the first 500 s (the approach, the execute and one and a half turns, peaks of
+/// 20°) the significant roll amplitude 2σ_φ within 1 % of the convolution's and the two
+/// roll records within 1° of each other at every sample.
+/// Printed, not asserted: the same over the whole 1800 s. The turning ship amplifies
+/// any small difference in its track: measured, the records are 0.02° apart at 200 s,
+/// 0.5° at 500 s, 2.9° at the 29° beam-sea peak at 520 s, and 20° and more after 900 s,
+/// where the whole-run σ differ by 11 % — the separation of two tracks, not a property
+/// of the memory (before the seed's equations of motion the whole-run σ agreed within
+/// 1 %, the bound this test held then).
 #[test]
 fn val_state_space_memory_matches_the_convolution_in_the_seed_case() {
     let convolution = seed_case();
@@ -624,9 +632,19 @@ fn val_state_space_memory_matches_the_convolution_in_the_seed_case() {
         yaw_end(convolution),
         yaw_end(&state_space)
     );
-    let (significant_a, significant_b) = (2.0 * rms_a, 2.0 * rms_b);
+    let close = t.iter().take_while(|&&t| t <= 500.0).count();
+    let (significant_a, significant_b) = (2.0 * rms(&a[..close]), 2.0 * rms(&b[..close]));
+    eprintln!(
+        "to 500 s: 2σ {significant_a:.4}° vs {significant_b:.4}°, max |Δφ| {:.3}°",
+        pointwise(close)
+    );
     assert!(
         (significant_b / significant_a - 1.0).abs() < 0.01,
-        "significant roll amplitude {significant_a}° vs {significant_b}°"
+        "significant roll amplitude to 500 s {significant_a}° vs {significant_b}°"
+    );
+    assert!(
+        pointwise(close) < 1.0,
+        "max |Δφ| to 500 s {}°",
+        pointwise(close)
     );
 }
