@@ -252,15 +252,7 @@ impl DiffractionForce {
             let (next_lower, next_upper) =
                 (&next[lo * n..(lo + 1) * n], &next[hi * n..(hi + 1) * n]);
             for j in 0..n {
-                let theta = self.omega_rad_s[j] * t_s - self.wavenumber_per_m[j] * travel
-                    + self.phase_rad[j];
-                let (sin, cos) = if polynomial {
-                    Plain::sin_cos(theta)
-                } else {
-                    Reference::sin_cos(theta)
-                };
-                let a = self.amplitude_m[j];
-                let c = Complex64::new(a * cos, a * sin);
+                let c = self.component_phasor(j, t_s, travel, polynomial);
                 let (a, b, p, q) = (&lower[j], &upper[j], &next_lower[j], &next_upper[j]);
                 for d in 0..6 {
                     let x = (a[d] * (1.0 - frac) + b[d] * frac) * (1.0 - speed_weight)
@@ -271,15 +263,7 @@ impl DiffractionForce {
             return out;
         }
         for j in 0..n {
-            let theta =
-                self.omega_rad_s[j] * t_s - self.wavenumber_per_m[j] * travel + self.phase_rad[j];
-            let (sin, cos) = if polynomial {
-                Plain::sin_cos(theta)
-            } else {
-                Reference::sin_cos(theta)
-            };
-            let a = self.amplitude_m[j];
-            let c = Complex64::new(a * cos, a * sin);
+            let c = self.component_phasor(j, t_s, travel, polynomial);
             let (a, b) = (&lower[j], &upper[j]);
             for d in 0..6 {
                 let x = a[d] * (1.0 - frac) + b[d] * frac;
@@ -287,6 +271,23 @@ impl DiffractionForce {
             }
         }
         out
+    }
+
+    /// Component j's complex amplitude a_j e^{i(ω_j t − k_j ξ + ε_j)} at time `t_s` and
+    /// travel ξ = `travel_m` of the CG along the wave direction (m); the polynomial sin/cos
+    /// where `polynomial` (the phase is within its reduction range), the reference one
+    /// otherwise.
+    #[inline(always)]
+    fn component_phasor(&self, j: usize, t_s: f64, travel_m: f64, polynomial: bool) -> Complex64 {
+        let theta =
+            self.omega_rad_s[j] * t_s - self.wavenumber_per_m[j] * travel_m + self.phase_rad[j];
+        let (sin, cos) = if polynomial {
+            Plain::sin_cos(theta)
+        } else {
+            Reference::sin_cos(theta)
+        };
+        let a = self.amplitude_m[j];
+        Complex64::new(a * cos, a * sin)
     }
 
     /// The speed block k and the weight w of block k + 1 at `speed_m_s`: w = 0 at a
