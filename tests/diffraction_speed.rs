@@ -183,7 +183,7 @@ fn regular(dir: &std::path::Path, speed_kn: f64) -> Simulation {
     prepare_inline(
         dir,
         &format!(
-            "duration_s = 10.0\ndt_s = 0.05\nwave_ramp_s = 60.0\n\
+            "duration_s = 500.0\ndt_s = 0.05\nwave_ramp_s = 60.0\n\
              [manoeuvre]\ntype = \"course_keeping\"\nspeed_kn = {speed_kn}\n\
              [waves]\nspectrum = \"regular\"\nheight_m = 1.0\nperiod_s = 9.0\n\
              direction_deg = 120.0\n"
