@@ -1,7 +1,9 @@
 //! The speed governor ([`rollrisk::control::governor`]) in the ship's own model: the
 //! seed turning circle keeps its 16.5 kn, a step of the commanded speed settles without
-//! overshoot, and the rate and its change stay within their limits.
+//! overshoot, the turn's feed-forward restores the surge force of straight running, and
+//! the rate and its change stay within their limits.
 
+use rollrisk::control::governor::TurnFeedForward;
 use rollrisk::control::manoeuvre::ManoeuvreController;
 use rollrisk::control::steering::SteeringGear;
 use rollrisk::dynamics::simulate::{Controller, RunEnd};
@@ -10,7 +12,7 @@ use rollrisk::simulation::Simulation;
 use rollrisk::state::State;
 use rollrisk::units::{knots_to_m_s, m_s_to_knots};
 
-use crate::common::{prepare_inline, run_config};
+use crate::common::{prepare_inline, ropax, run_config};
 
 /// The least and the greatest of the means of `speed_kn` over consecutive windows of
 /// `window` samples from sample `from` on.
@@ -65,15 +67,16 @@ fn val_a_calm_turning_circle_with_speed_control_keeps_its_speed() {
 
 /// The seed turning circle (JONSWAP Hs 4.8 m, 1800 s) with the governor of its file:
 /// the one-minute means of the speed through water stay within 16.5 ± 0.5 kn from the
-/// execute to the end.
+/// execute to the end (seeds 1–5 with the feed-forward law: 16.21–16.88 kn; seed 1, the
+/// file's, 16.27–16.67 kn).
 #[test]
-#[ignore = "release, after the seed's equations of motion (issue 21 item 1) are merged: with \
-            today's full C_A(ν) the ship heels 13–16° in the turn at 16.5 kn and capsizes at \
-            1140 s; cargo test --release --test main speed_control -- --ignored"]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "release: cargo test --release --test main speed_control"
+)]
 fn val_the_seed_turning_circle_keeps_16_5_kn_through_the_turn() {
-    let (p, outcome) = run_config("configs/seed_turning_circle.toml");
+    let (_, outcome) = run_config("configs/seed_turning_circle.toml");
     assert_eq!(outcome.summary.propulsion.control, "speed");
-    let _ = p;
     assert_eq!(outcome.end, RunEnd::Completed);
     let rec = &outcome.recording;
     let speed = rec.speed_kn();
@@ -87,6 +90,47 @@ fn val_the_seed_turning_circle_keeps_16_5_kn_through_the_turn() {
         s.min_speed_kn, s.max_speed_kn, s.mean_speed_kn, s.mean_rpm, s.max_rpm
     );
     assert!(lo >= 16.0 && hi <= 17.0, "{lo} – {hi} kn");
+}
+
+/// The turn's feed-forward of the RoPax: exactly zero in straight running, and in a
+/// steady 35° turn at 16.5 kn (drift 12.4°, r = 1.65°/s, 175 rpm, as the governed
+/// calm turn runs) the ship running straight at the same speed and the rate n − Δn
+/// meets the net surge force of the turning ship at n, X(V, 0, 0; 0, n − Δn) =
+/// X(u, v, r; δ, n) + F_C,x, to 10⁻⁶ of the surge force the turn takes; that force is
+/// positive and the turn asks for more than a quarter of the rate (the governed calm
+/// turn runs at 175 of 119 rpm).
+#[test]
+fn val_the_feed_forward_restores_the_surge_force_of_straight_running() {
+    let ship = ropax();
+    let ff = TurnFeedForward::new(&ship.forces, &ship.mass_matrix);
+    let speed = knots_to_m_s(16.5);
+    let n = 175.0 / 60.0;
+    assert_eq!(ff.rate_rps(speed, 0.0, 0.0, 0.0, n), 0.0);
+    let drift = 12.4f64.to_radians();
+    let (u, v, r, rudder) = (
+        speed * drift.cos(),
+        -speed * drift.sin(),
+        1.65f64.to_radians(),
+        35f64.to_radians(),
+    );
+    let turning = ff.surge_force_n(u, v, r, rudder, n);
+    let deficit = ff.surge_force_n(speed, 0.0, 0.0, 0.0, n) - turning;
+    let dn = ff.rate_rps(u, v, r, rudder, n);
+    let residual = ff.surge_force_n(speed, 0.0, 0.0, 0.0, n - dn) - turning;
+    eprintln!(
+        "deficit {:.1} kN, feed-forward {:.1} rpm, residual {:.2e} N",
+        deficit / 1e3,
+        60.0 * dn,
+        residual
+    );
+    assert!(
+        deficit > 0.0 && dn > n / 4.0,
+        "{deficit} N, {dn} of {n} rev/s"
+    );
+    assert!(
+        residual.abs() <= 1e-6 * deficit,
+        "{residual} of {deficit} N"
+    );
 }
 
 /// A controller that changes the governor's commanded speed at `step_s`.
@@ -117,7 +161,7 @@ fn stepped_run(p: &Simulation, target_kn: f64, duration_s: f64) -> Vec<(f64, f64
     };
     let mut controller = Stepped {
         inner: ManoeuvreController::new(p.config.manoeuvre, gear, p.propeller_rps, 0.0)
-            .with_governor(p.governor),
+            .with_governor(p.governor.clone()),
         step_s: 30.0,
         target_m_s: knots_to_m_s(target_kn),
     };

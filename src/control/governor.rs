@@ -2,20 +2,45 @@
 //! seed's model test held the model's speed near its approach speed by hand.
 //!
 //! ## The law (sampled once per accepted step, held over the RK4 stages)
-//! The governor sees the speed through water V = √(u² + v²) (body frame, m/s; no
-//! current, so also the speed over ground) through a first-order log filter of time
-//! constant T_f, and sets the rate of all propellers n (rev/s) by an I-P controller —
-//! integral action on the error, proportional action on the measured speed only, so
-//! that a step in the commanded speed r does not kick the rate:
+//! The governor sees the speed through water V = √(u² + v²) and the body velocities
+//! u, v, r (body frame, m/s and rad/s; no current, so V is also the speed over ground)
+//! through first-order log filters of time constant T_f, and sets the rate of all
+//! propellers n (rev/s) by an I-P controller — integral action on the error,
+//! proportional action on the measured speed only, so that a step in the commanded
+//! speed r does not kick the rate — plus a model-based feed-forward Δn_ff of the surge
+//! force that a manoeuvre takes:
 //!
-//! V_f ← V_f + (Δt/T_f)(V − V_f),
+//! V_f ← V_f + (Δt/T_f)(V − V_f),  (u_f, v_f, r_f) likewise,
 //! n_I ← n_I + K_i (r − V_f) Δt,
-//! n_cmd = n_I − K_p (V_f − V₀),
+//! n_cmd = n_I − K_p (V_f − V₀) + Δn_ff(u_f, v_f, r_f, δ, n),
 //! n ← n + clamp(clamp(n_cmd, 0, n_max) − n, −ṅ_max Δt, +ṅ_max Δt),
-//! n_I ← n + K_p (V_f − V₀)  (the integrator tracks the rate applied: no wind-up),
+//! n_I ← n + K_p (V_f − V₀) − Δn_ff  (the integrator tracks the rate applied: no
+//! wind-up),
 //!
-//! with V₀ the approach speed and n_I(0) the self-propulsion rate at V₀, so that a
-//! ship released at V₀ in calm water keeps exactly that rate.
+//! with V₀ the approach speed, δ the rudder angle over the step, n the rate of the
+//! last step, and n_I(0) the self-propulsion rate at V₀, so that a ship released at V₀
+//! in calm water keeps exactly that rate.
+//!
+//! ## The feed-forward ([`TurnFeedForward`])
+//! A real speed pilot knows its ship: in a turn the rudder drag, the drift (the hull
+//! meets the water at u < V) and the centripetal term of the equations of motion take
+//! surge force that straight running at the same speed does not. With the ship's own
+//! calm-water force model X(u, v, r; δ, n) (resistance, propellers, rudders, hull;
+//! upright and level, [`CalmWaterForces::without_hydrostatics`], the hull forces on
+//! the filtered velocities) and the surge component F_C,x of the run's
+//! Coriolis–centripetal terms ((m + a₂₂) v r in the seed's equations,
+//! [`MassMatrix::coriolis_force`]), the feed-forward is the rate that gives the turning
+//! ship at the rate n the surge force of straight running at its speed V = √(u² + v²)
+//! and the rate n − Δn_ff:
+//!
+//! X(V, 0, 0; 0, n − Δn_ff) = X(u, v, r; δ, n) + F_C,x(u, v, r)   (Newton's method).
+//!
+//! The integrator thus holds the rate of straight running. It is exactly zero in straight running (v = r = δ = 0), so the straight-line law and
+//! its step response below are those of the I-P controller alone; in a turn the I-P
+//! loop then sees the plant of straight running, and only the model's errors and the
+//! waves are left to its integral action. What it cannot see is V = u / cos β itself:
+//! the drift angle β overshoots at the onset of a turn (15.7° before settling at
+//! 12.4° for the RoPax at 35°), and V with it, which leaves ±0.25 kn in calm water.
 //!
 //! ## The gains, from the ship's surge dynamics
 //! Linearised about straight running at V₀ with the self-propulsion rate n₀:
@@ -36,20 +61,50 @@
 //!
 //! ω_c is Froude-scaled with the ship, ω_c = [`CLOSED_LOOP_RATE`] √(g/L_pp): 0.15 rad/s
 //! (a 42 s period) for the 158 m RoPax, half its roll frequency (0.33 rad/s) and a fifth
-//! of the seed sea's peak (0.83 rad/s). The choice weighs two errors. A resistance that
-//! grows at F′ N/s is followed with the lag error F′/(b K_i) = F′/(ω_c³ M T_f) of the
-//! type-1 loop: the onset of a 35° turn at 16.5 kn (F′ ≈ 20 kN/s) cost 0.8 kn with
-//! ω_c = 0.10 rad/s and costs about 0.35 kn with 0.15 rad/s. The wave-frequency surge
-//! reaches the rate through K_p and the log filter: in the seed sea (JONSWAP Hs 4.8 m)
-//! the rate's standard deviation was 2.8 rpm at 0.10 rad/s, about twice that at
-//! 0.15 rad/s.
-//! When the plant is already faster than 3ω_c (d/M ≥ 3ω_c) or the thrust slope vanishes
-//! (zero speed, no propellers) the governor holds the self-propulsion rate instead.
+//! of the seed sea's peak (0.83 rad/s). A resistance that grows at F′ N/s is followed
+//! with the lag error F′/(b K_i) = F′/(ω_c³ M T_f) of the type-1 loop; the feed-forward
+//! removes the part of F′ the calm-water model knows. When the plant is already faster
+//! than 3ω_c (d/M ≥ 3ω_c) or the thrust slope vanishes (zero speed, no propellers) the
+//! governor holds the self-propulsion rate instead.
 //!
-//! Nothing is allocated; the result is a pure function of the states it is given.
+//! ## Why this law: what was measured
+//! The 35° starboard turn at 16.5 kn of the RoPax (release binary; calm water: the
+//! governed case of tests/speed_control.rs, speed range over the whole 300 s run; the
+//! seed case `configs/seed_turning_circle.toml`, JONSWAP Hs 4.8 m, 1800 s, seeds 1–5:
+//! the range of the one-minute means of V from the execute to the end, the rate's
+//! standard deviation about its 20 s running mean — its wave-frequency part — and the
+//! highest rate):
+//!
+//! | law                              | calm, kn      | seed case, one-minute means, kn | rate std, rpm | max, rpm |
+//! |----------------------------------|---------------|---------------------------------|---------------|----------|
+//! | I-P, ω_c = 0.15 rad/s            | 15.83–16.57   | 16.13–16.76                     | 6.6–7.3       | 216      |
+//! | I-P, ω_c = 0.22 rad/s            | 16.11–16.54   | 16.08–16.85                     | 7.7–8.3       | 216      |
+//! | I-P + feed-forward, 0.15 rad/s   | 16.24–16.63   | 16.21–16.88                     | 5.6–6.5       | 218      |
+//! | I-P + feed-forward, 0.22 rad/s   | 16.29–16.61   | 16.16–16.76                     | 7.2–7.5       | 221      |
+//!
+//! In calm water the I-P law alone loses 0.68 kn at the onset of the turn, the
+//! feed-forward halves the worst deviation at the same ω_c, and a faster loop gains
+//! little on top of it while the rate's wave-frequency motion grows with ω_c. A longer
+//! filter on the feed-forward's velocities (10 s, seed 1) cut the rate's std by a tenth
+//! but let the one-minute means fall to 16.10 kn. In the seed sea the one-minute means
+//! spread by about ±0.3 kn under every law alike: that is the wave-group surge (the
+//! one-minute mean of 16.88 kn in seed 2 holds a surge to 19.5 kn at μ = 280°, with
+//! the rate already down to 161 rpm), which no rate law of a 42 s loop can remove. Hence the feed-forward at the unchanged ω_c.
+//!
+//! Nothing is allocated in the step (the feed-forward's force model is shared behind
+//! an [`Arc`], set up once per run); the result is a pure function of the states it is
+//! given and of the governor's own filter and integrator, the same for any thread count.
 
+use std::sync::Arc;
+
+use nalgebra::Vector6;
+
+use crate::config::options::ManoeuvringVelocity;
+use crate::dynamics::mass_matrix::MassMatrix;
+use crate::forces::calm_water::CalmWaterForces;
 use crate::forces::{Actuators, ForceModel};
 use crate::ship::Ship;
+use crate::state::State;
 
 /// ω_c √(L_pp/g): the governor's closed-loop rate, made dimensionless with the ship's
 /// length (0.6: 0.15 rad/s for a 158 m ship; see the module documentation).
@@ -104,6 +159,89 @@ impl SurgeDynamics {
     }
 }
 
+/// The surge-force feed-forward of a manoeuvre (module documentation, "The
+/// feed-forward"): the ship's own calm-water forces and the run's equations of motion.
+#[derive(Clone, Debug)]
+pub struct TurnFeedForward {
+    /// The calm-water forces, their manoeuvring hull forces on the velocities given
+    /// (the governor's filtered u, v, r).
+    forces: Arc<CalmWaterForces>,
+    /// The run's mass matrix and Coriolis–centripetal terms.
+    mass: MassMatrix,
+}
+
+impl TurnFeedForward {
+    /// The feed-forward of `forces` (a copy, its hull forces on the total velocities)
+    /// and the run's mass matrix `mass`.
+    #[must_use]
+    pub fn new(forces: &CalmWaterForces, mass: &MassMatrix) -> Self {
+        let mut forces = forces.clone();
+        forces.set_manoeuvring_velocity(ManoeuvringVelocity::Total);
+        Self {
+            forces: Arc::new(forces),
+            mass: mass.clone(),
+        }
+    }
+
+    /// The net surge force of the calm-water model with the centripetal terms,
+    /// X(u, v, r; δ, n) + F_C,x(u, v, r), N (body frame, upright, level, at the CG),
+    /// at body velocities (u, v, r) in m/s, m/s, rad/s, rudder δ rad and rate n rev/s.
+    #[must_use]
+    pub fn surge_force_n(&self, u: f64, v: f64, r: f64, rudder_rad: f64, rate_rps: f64) -> f64 {
+        let nu = Vector6::new(u, v, 0.0, 0.0, 0.0, r);
+        let state = State {
+            eta: Vector6::zeros(),
+            nu,
+        };
+        let actuators = Actuators {
+            rudder_rad,
+            propeller_rps: rate_rps,
+        };
+        self.forces
+            .without_hydrostatics(&state, &actuators, 0.0)
+            .force_n
+            .x
+            + self.mass.coriolis_force(&nu)[0]
+    }
+
+    /// The rate the manoeuvre adds at the rate n, rev/s: Δn = n − n_s with n_s the rate
+    /// at which the ship running straight at its speed V = √(u² + v²) meets the net surge
+    /// force of the manoeuvring ship at n,
+    ///
+    /// X(V, 0, 0; 0, n_s) = X(u, v, r; δ, n) + F_C,x(u, v, r),
+    ///
+    /// solved by Newton's method from n_s = n (at most [`NEWTON_ITERATIONS`], the slope a
+    /// central difference of step 10⁻³ n; n_s ≥ 0). Exactly zero in straight running,
+    /// and zero where the straight slope is not positive (no propellers, n ≤ 0).
+    #[must_use]
+    pub fn rate_rps(&self, u: f64, v: f64, r: f64, rudder_rad: f64, rate_rps: f64) -> f64 {
+        let dn = 1e-3 * rate_rps;
+        if dn <= 0.0 {
+            return 0.0;
+        }
+        let speed = u.hypot(v);
+        let turning = self.surge_force_n(u, v, r, rudder_rad, rate_rps);
+        let straight = |n: f64| self.surge_force_n(speed, 0.0, 0.0, 0.0, n);
+        let mut straight_rps = rate_rps;
+        for _ in 0..NEWTON_ITERATIONS {
+            let slope = (straight(straight_rps + dn) - straight(straight_rps - dn)) / (2.0 * dn);
+            if slope <= 0.0 {
+                return 0.0;
+            }
+            let step = (straight(straight_rps) - turning) / slope;
+            straight_rps -= step;
+            if step.abs() <= 1e-12 * rate_rps {
+                break;
+            }
+        }
+        rate_rps - straight_rps.max(0.0)
+    }
+}
+
+/// The most Newton iterations of [`TurnFeedForward::rate_rps`] (from the rate itself the
+/// quadratic thrust converges to 10⁻⁹ in four for a feed-forward of half the rate).
+pub const NEWTON_ITERATIONS: usize = 6;
+
 /// The governor's gains (module documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GovernorGains {
@@ -151,14 +289,17 @@ pub struct RateLimits {
 }
 
 /// The speed governor of one run (module documentation).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct SpeedGovernor {
     /// Commanded speed through water r, m/s (the approach speed unless changed).
     pub target_m_s: f64,
     approach_m_s: f64,
     gains: GovernorGains,
     limits: RateLimits,
+    feed_forward: Option<TurnFeedForward>,
     filtered_m_s: f64,
+    /// The log-filtered body velocities (u, v, r) of the feed-forward, m/s, m/s, rad/s.
+    filtered_velocity: [f64; 3],
     integral_rps: f64,
     rate_rps: f64,
 }
@@ -176,19 +317,37 @@ impl SpeedGovernor {
             approach_m_s: plant.speed_m_s,
             gains,
             limits,
+            feed_forward: None,
             filtered_m_s: plant.speed_m_s,
+            filtered_velocity: [plant.speed_m_s, 0.0, 0.0],
             integral_rps: rate,
             rate_rps: rate,
         })
     }
 
-    /// The governor of `ship` at `speed_m_s` with surge mass `mass_kg`, its closed-loop
-    /// rate ω_c = [`CLOSED_LOOP_RATE`] √(g/L_pp).
+    /// The governor of `ship` at `speed_m_s` in the run whose mass matrix is `mass` (its
+    /// M₁₁ the surge mass, its Coriolis–centripetal terms those of the feed-forward),
+    /// its closed-loop rate ω_c = [`CLOSED_LOOP_RATE`] √(g/L_pp), with the feed-forward
+    /// of the ship's calm-water forces ([`TurnFeedForward`]).
     #[must_use]
-    pub fn for_ship(ship: &Ship, speed_m_s: f64, mass_kg: f64, limits: RateLimits) -> Option<Self> {
+    pub fn for_ship(
+        ship: &Ship,
+        speed_m_s: f64,
+        mass: &MassMatrix,
+        limits: RateLimits,
+    ) -> Option<Self> {
         let g = ship.forces.hydrostatic.g_m_s2();
         let omega = CLOSED_LOOP_RATE * (g / ship.lpp_m).sqrt();
-        Self::new(&SurgeDynamics::of(ship, speed_m_s, mass_kg), omega, limits)
+        let plant = SurgeDynamics::of(ship, speed_m_s, mass.total[(0, 0)]);
+        Self::new(&plant, omega, limits)
+            .map(|g| g.with_feed_forward(Some(TurnFeedForward::new(&ship.forces, mass))))
+    }
+
+    /// This governor with the feed-forward `feed_forward` (`None`: the I-P law alone).
+    #[must_use]
+    pub fn with_feed_forward(mut self, feed_forward: Option<TurnFeedForward>) -> Self {
+        self.feed_forward = feed_forward;
+        self
     }
 
     /// The gains.
@@ -209,19 +368,30 @@ impl SpeedGovernor {
         self.rate_rps
     }
 
-    /// Advance by one step `dt_s` on the speed through water `speed_m_s` and return the
-    /// rate to hold over the step, rev/s.
-    pub fn rate(&mut self, speed_m_s: f64, dt_s: f64) -> f64 {
+    /// Advance by one step `dt_s` on the body velocities of `state` (the speed through
+    /// water √(u² + v²), and u, v, r for the feed-forward) with the rudder at
+    /// `rudder_rad` over the step, and return the rate to hold over the step, rev/s.
+    pub fn rate(&mut self, state: &State, rudder_rad: f64, dt_s: f64) -> f64 {
         let g = &self.gains;
+        let nu = &state.nu;
         // The exact discrete first-order filter would be 1 − e^{−Δt/T_f}; the explicit
         // step is its first-order form, stable for Δt < 2 T_f (T_f ≥ 1/(3ω_c) ≫ Δt).
-        self.filtered_m_s += (dt_s / g.filter_s).min(1.0) * (speed_m_s - self.filtered_m_s);
+        let gain = (dt_s / g.filter_s).min(1.0);
+        self.filtered_m_s += gain * (nu[0].hypot(nu[1]) - self.filtered_m_s);
+        for (f, x) in self.filtered_velocity.iter_mut().zip([nu[0], nu[1], nu[5]]) {
+            *f += gain * (x - *f);
+        }
         let proportional = g.kp_rps_per_m_s * (self.filtered_m_s - self.approach_m_s);
+        let feed_forward = self.feed_forward.as_ref().map_or(0.0, |f| {
+            let [u, v, r] = self.filtered_velocity;
+            f.rate_rps(u, v, r, rudder_rad, self.rate_rps)
+        });
         self.integral_rps += g.ki_rps_per_m * (self.target_m_s - self.filtered_m_s) * dt_s;
-        let wanted = (self.integral_rps - proportional).clamp(0.0, self.limits.max_rps);
+        let wanted =
+            (self.integral_rps - proportional + feed_forward).clamp(0.0, self.limits.max_rps);
         let step = self.limits.max_rate_rps_s * dt_s;
         self.rate_rps += (wanted - self.rate_rps).clamp(-step, step);
-        self.integral_rps = self.rate_rps + proportional;
+        self.integral_rps = self.rate_rps + proportional - feed_forward;
         self.rate_rps
     }
 }
@@ -242,12 +412,19 @@ mod tests {
         }
     }
 
+    /// Upright straight running at surge velocity `u`.
+    fn moving(u: f64) -> State {
+        let mut s = State::default();
+        s.nu[0] = u;
+        s
+    }
+
     fn simulate(g: &mut SpeedGovernor, p: &SurgeDynamics, seconds: f64, dt: f64) -> Vec<f64> {
         let mut u = p.speed_m_s;
         let steps = (seconds / dt) as usize;
         (0..steps)
             .map(|_| {
-                let n = g.rate(u, dt);
+                let n = g.rate(&moving(u), 0.0, dt);
                 let force = -p.resistance_slope_n_s_m * (u - p.speed_m_s)
                     + p.thrust_slope_n_s * (n - p.rate_rps);
                 u += dt * force / p.mass_kg;
@@ -329,7 +506,7 @@ mod tests {
         let mut last = g.rate_rps();
         let mut reached = false;
         for _ in 0..20_000 {
-            let n = g.rate(u, dt);
+            let n = g.rate(&moving(u), 0.0, dt);
             assert!(n <= limits.max_rps && n >= 0.0, "{n}");
             assert!(
                 (n - last).abs() <= limits.max_rate_rps_s * dt * (1.0 + 1e-12),
@@ -345,7 +522,7 @@ mod tests {
         assert!(reached, "the maximum was never reached");
         // Back to the approach speed: no wind-up, the rate leaves the maximum at once.
         g.target_m_s = p.speed_m_s;
-        let n = g.rate(u, dt);
+        let n = g.rate(&moving(u), 0.0, dt);
         assert!(n < limits.max_rps, "{n}");
     }
 }

@@ -104,12 +104,13 @@ impl ManoeuvreController {
 impl Controller for ManoeuvreController {
     fn actuators(&mut self, t_s: f64, dt_s: f64, state: &State) -> Actuators {
         let cmd = self.command(t_s, state);
+        let rudder_rad = self.gear.follow(cmd, dt_s);
         let propeller_rps = match &mut self.governor {
-            Some(g) => g.rate(state.nu[0].hypot(state.nu[1]), dt_s),
+            Some(g) => g.rate(state, rudder_rad, dt_s),
             None => self.propeller_rps,
         };
         Actuators {
-            rudder_rad: self.gear.follow(cmd, dt_s),
+            rudder_rad,
             propeller_rps,
         }
     }

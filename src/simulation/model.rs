@@ -205,7 +205,7 @@ impl SpeedModel {
         // The radiation memory carries the zero-speed wave damping (Ikeda's law keeps its speed correction).
         calm.damping = calm.damping.with_wave_radiation_from_memory();
         let forces = ShipForces::in_waves(calm, sea, &self.mass.added);
-        let governor = super::run::speed_governor(&config, &ship, self.mass.total[(0, 0)]);
+        let governor = super::run::speed_governor(&config, &ship, &self.mass);
         Ok(Simulation {
             governor,
             simulator: Simulator {

@@ -11,6 +11,7 @@ use crate::config::simulation::{Manoeuvre, SimulationConfig};
 use crate::control::governor::{RateLimits, SpeedGovernor};
 use crate::control::manoeuvre::ManoeuvreController;
 use crate::control::steering::SteeringGear;
+use crate::dynamics::mass_matrix::MassMatrix;
 use crate::dynamics::record::Recording;
 use crate::dynamics::rk4::Rk4;
 use crate::dynamics::simulate::{RunEnd, Simulator};
@@ -94,7 +95,7 @@ impl Simulation {
             None => {
                 let rk4 = Rk4::new(config.dt_s, &config.path)?;
                 let propeller_rps = ship.self_propulsion_rps(config.speed_m_s);
-                let governor = speed_governor(&config, &ship, ship.mass_matrix.total[(0, 0)]);
+                let governor = speed_governor(&config, &ship, &ship.mass_matrix);
                 Ok(Simulation {
                     governor,
                     simulator: Simulator {
@@ -145,7 +146,7 @@ impl Simulation {
         };
         let mut controller =
             ManoeuvreController::new(cfg.manoeuvre, gear, self.propeller_rps, cfg.course_rad)
-                .with_governor(self.governor);
+                .with_governor(self.governor.clone());
         let initial_roll = match cfg.manoeuvre {
             Manoeuvre::RollDecay { initial_roll_rad } => initial_roll_rad,
             _ => 0.0,
@@ -188,8 +189,9 @@ impl Simulation {
     }
 }
 
-/// The speed governor of the run `config` of `ship` with the surge mass
-/// `surge_mass_kg` (the run's M₁₁): `None` for `control = "rpm"`, and for speed control
+/// The speed governor of the run `config` of `ship` in the run's mass matrix `mass`
+/// (its M₁₁ the surge mass, its centripetal terms those of the governor's
+/// feed-forward): `None` for `control = "rpm"`, and for speed control
 /// where the ship cannot be governed (no speed, no propellers:
 /// [`SpeedGovernor::for_ship`]). Its largest rate is `max_rpm`, by default
 /// [`DEFAULT_MAX_RATE_FACTOR`] × the self-propulsion rate at the approach speed.
@@ -197,7 +199,7 @@ impl Simulation {
 pub fn speed_governor(
     config: &SimulationConfig,
     ship: &Ship,
-    surge_mass_kg: f64,
+    mass: &MassMatrix,
 ) -> Option<SpeedGovernor> {
     let Propulsion::Speed {
         max_rpm,
@@ -211,7 +213,7 @@ pub fn speed_governor(
         max_rps: max_rpm.map_or(DEFAULT_MAX_RATE_FACTOR * self_propulsion_rps, |m| m / 60.0),
         max_rate_rps_s: rpm_rate_limit_rpm_s / 60.0,
     };
-    SpeedGovernor::for_ship(ship, config.speed_m_s, surge_mass_kg, limits)
+    SpeedGovernor::for_ship(ship, config.speed_m_s, mass, limits)
 }
 
 /// What the time series records of the waves.
