@@ -67,8 +67,8 @@ fn val_a_calm_turning_circle_with_speed_control_keeps_its_speed() {
 
 /// The seed turning circle (JONSWAP Hs 4.8 m, 1800 s) with the governor of its file:
 /// the one-minute means of the speed through water stay within 16.5 ± 0.5 kn from the
-/// execute to the end (seeds 1–5 with the feed-forward law: 16.21–16.88 kn; seed 1, the
-/// file's, 16.27–16.67 kn).
+/// execute to the end (seeds 1–5 with the feed-forward law: 16.02–16.79 kn; seed 1, the
+/// file's, 16.32–16.64 kn).
 #[test]
 #[cfg_attr(
     debug_assertions,

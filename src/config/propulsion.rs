@@ -23,8 +23,10 @@ use crate::error::ConfigError;
 
 /// Default largest rate of speed control as a multiple of the self-propulsion rate at
 /// the approach speed: the margin the seed's model test needed. The RoPax holds
-/// 16.5 kn through a 35° turn in calm water at 1.67 × (198 of 119 rpm); in the seed
-/// sea 1.5 × was not enough (the rate stayed at its maximum and the speed fell).
+/// 16.5 kn through a 35° turn in calm water at 1.53 × (at most 181 of 119 rpm, with
+/// the governor's feed-forward); in the seed sea the rate peaks at 208–231 rpm over
+/// seeds 1–5 (up to 1.95 ×), and 1.5 × was not enough (the rate stayed at its maximum
+/// and the speed fell).
 pub const DEFAULT_MAX_RATE_FACTOR: f64 = 2.0;
 
 /// Default largest change of the rate under speed control, rpm/s: the rate the

@@ -14,8 +14,8 @@
 //! n_I ← n_I + K_i (r − V_f) Δt,
 //! n_cmd = n_I − K_p (V_f − V₀) + Δn_ff(u_f, v_f, r_f, δ, n),
 //! n ← n + clamp(clamp(n_cmd, 0, n_max) − n, −ṅ_max Δt, +ṅ_max Δt),
-//! n_I ← n + K_p (V_f − V₀) − Δn_ff  (the integrator tracks the rate applied: no
-//! wind-up),
+//! n_I ← clamp(n_cmd, 0, n_max) + K_p (V_f − V₀) − Δn_ff  (the integrator tracks the
+//! bounded command: no wind-up at 0 or n_max),
 //!
 //! with V₀ the approach speed, δ the rudder angle over the step, n the rate of the
 //! last step, and n_I(0) the self-propulsion rate at V₀, so that a ship released at V₀
@@ -67,29 +67,41 @@
 //! than 3ω_c (d/M ≥ 3ω_c) or the thrust slope vanishes (zero speed, no propellers) the
 //! governor holds the self-propulsion rate instead.
 //!
+//! The rate limit ṅ_max is not tracked by the integrator: in the seed sea the rate's
+//! wave-frequency motion (about 6 rpm at 0.8 rad/s) meets the 5 rpm/s limit a fifth of
+//! the time, and tracking the rate applied there replaced the integral action by the
+//! clipping (the mean speed then drifted by 0.05 kn and one-minute means reached
+//! 17.46 kn, table below). A ramp held at the rate limit (a turn's 56 rpm take 11 s)
+//! winds the integrator up by no more than the error over that ramp.
+//!
 //! ## Why this law: what was measured
 //! The 35° starboard turn at 16.5 kn of the RoPax (release binary; calm water: the
 //! governed case of tests/speed_control.rs, speed range over the whole 300 s run; the
 //! seed case `configs/seed_turning_circle.toml`, JONSWAP Hs 4.8 m, 1800 s, seeds 1–5:
-//! the range of the one-minute means of V from the execute to the end, the rate's
-//! standard deviation about its 20 s running mean — its wave-frequency part — and the
-//! highest rate):
+//! the range of the one-minute means of V from the execute to the end over the five
+//! seeds, the rate's standard deviation about its 20 s running mean — its
+//! wave-frequency part — per seed, and the highest rate):
 //!
-//! | law                              | calm, kn      | seed case, one-minute means, kn | rate std, rpm | max, rpm |
-//! |----------------------------------|---------------|---------------------------------|---------------|----------|
-//! | I-P, ω_c = 0.15 rad/s            | 15.83–16.57   | 16.13–16.76                     | 6.6–7.3       | 216      |
-//! | I-P, ω_c = 0.22 rad/s            | 16.11–16.54   | 16.08–16.85                     | 7.7–8.3       | 216      |
-//! | I-P + feed-forward, 0.15 rad/s   | 16.24–16.63   | 16.21–16.88                     | 5.6–6.5       | 218      |
-//! | I-P + feed-forward, 0.22 rad/s   | 16.29–16.61   | 16.16–16.76                     | 7.2–7.5       | 221      |
+//! | law                                         | calm, kn    | one-minute means, kn | rate std, rpm | max, rpm |
+//! |---------------------------------------------|-------------|----------------------|---------------|----------|
+//! | I-P, ω_c = 0.15 rad/s, rate tracked          | 15.83–16.57 | 16.13–16.76          | 6.6–7.3       | 216      |
+//! | I-P, ω_c = 0.22 rad/s, rate tracked          | 16.11–16.54 | 16.08–16.85          | 7.7–8.3       | 216      |
+//! | I-P + one-step feed-forward, 0.15, tracked   | 16.24–16.63 | 16.21–16.88          | 5.6–6.5       | 218      |
+//! | I-P + one-step feed-forward, 0.22, tracked   | 16.29–16.61 | 16.16–16.76          | 7.2–7.5       | 221      |
+//! | I-P + feed-forward, 0.15, rate tracked       | 16.31–16.65 | 16.25–17.46          | 5.6–5.8       | 218      |
+//! | **I-P + feed-forward, 0.15 (this law)**      | 16.31–16.65 | 16.02–16.79          | 6.1–6.7       | 231      |
 //!
-//! In calm water the I-P law alone loses 0.68 kn at the onset of the turn, the
-//! feed-forward halves the worst deviation at the same ω_c, and a faster loop gains
-//! little on top of it while the rate's wave-frequency motion grows with ω_c. A longer
-//! filter on the feed-forward's velocities (10 s, seed 1) cut the rate's std by a tenth
-//! but let the one-minute means fall to 16.10 kn. In the seed sea the one-minute means
-//! spread by about ±0.3 kn under every law alike: that is the wave-group surge (the
-//! one-minute mean of 16.88 kn in seed 2 holds a surge to 19.5 kn at μ = 280°, with
-//! the rate already down to 161 rpm), which no rate law of a 42 s loop can remove. Hence the feed-forward at the unchanged ω_c.
+//! ("one-step": Δn_ff a single Newton step from n with the turning ship's slope, which
+//! falls short of the force balance by 8 % in the steady turn; "rate tracked": the
+//! integrator reset to the rate applied, rate limit included.) In calm water the I-P
+//! law alone loses 0.68 kn at the onset of the turn; the feed-forward halves the worst
+//! deviation at the same ω_c, and a faster loop gains little on top of it while the
+//! rate's wave-frequency motion grows with ω_c. A longer filter on the feed-forward's
+//! velocities (10 s, seed 1) cut the rate's std by a tenth but let the one-minute
+//! means fall to 16.10 kn. In the seed sea seeds 1–4 keep 16.28–16.64 kn; the widest
+//! seed (5) falls to 16.02 kn at 1200 s, a minute after a wave group at μ ≈ 355°–265°
+//! had pushed the rate down from 231 rpm: the wave-group surge at one-minute scales is
+//! what a 42 s loop cannot remove, and what is left of the ±0.5 kn band.
 //!
 //! Nothing is allocated in the step (the feed-forward's force model is shared behind
 //! an [`Arc`], set up once per run); the result is a pure function of the states it is
@@ -391,7 +403,7 @@ impl SpeedGovernor {
             (self.integral_rps - proportional + feed_forward).clamp(0.0, self.limits.max_rps);
         let step = self.limits.max_rate_rps_s * dt_s;
         self.rate_rps += (wanted - self.rate_rps).clamp(-step, step);
-        self.integral_rps = self.rate_rps + proportional - feed_forward;
+        self.integral_rps = wanted + proportional - feed_forward;
         self.rate_rps
     }
 }
