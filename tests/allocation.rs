@@ -58,6 +58,7 @@ fn simulation_file(dir: &Path, memory_model: Option<&str>) -> std::path::PathBuf
          memory_s = 60.0\n{memory_line}\n\
          [manoeuvre]\ntype = \"turning_circle\"\nspeed_kn = 16.5\ncourse_deg = 0.0\n\
          rudder_deg = 35.0\nside = \"starboard\"\nexecute_s = 40.0\n\n\
+         [propulsion]\ncontrol = \"speed\"\n\n\
          [waves]\nspectrum = \"jonswap\"\nhs_m = 4.8\nt1_s = 5.9\ndirection_deg = 180.0\n\
          components = 150\nseed = 1\n"
     );
@@ -66,7 +67,8 @@ fn simulation_file(dir: &Path, memory_model: Option<&str>) -> std::path::PathBuf
     path
 }
 
-/// Steps 401 … 3200 (the rudder is put over at step 800) allocate nothing: the
+/// Steps 401 … 3200 (the rudder is put over at step 800, the speed governor with its
+/// feed-forward stepped every step) allocate nothing: the
 /// counter is read in the observer after the warm-up and at the end of the run.
 #[test]
 fn inv_the_time_step_allocates_nothing_after_warm_up() {
@@ -80,8 +82,10 @@ fn inv_the_time_step_allocates_nothing_after_warm_up() {
             max_angle_rad: prepared.ship.rudder_max_rad,
             max_rate_rad_s: prepared.ship.rudder_rate_rad_s,
         };
+        assert!(prepared.governor.is_some(), "the run holds its speed");
         let mut controller =
-            ManoeuvreController::new(cfg.manoeuvre, gear, prepared.propeller_rps, cfg.course_rad);
+            ManoeuvreController::new(cfg.manoeuvre, gear, prepared.propeller_rps, cfg.course_rad)
+                .with_governor(prepared.governor.clone());
         let initial = prepared
             .ship
             .initial_state(cfg.speed_m_s, cfg.course_rad, 0.0);
