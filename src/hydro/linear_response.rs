@@ -342,6 +342,43 @@ impl LinearSeakeeping {
         }
         Ok(out)
     }
+
+    /// The variance of the linear wave force of the sea `sea` met at speed `speed_m_s`
+    /// (m/s) and relative heading `mu_rad`, per DOF: σ_X,d² = Σ_j v_j |X_d(ω_j, μ)|²
+    /// (N², (N·m)²), with X the excitation per unit amplitude of
+    /// [`LinearSeakeeping::excitation`] (Froude–Krylov + diffraction, the table's speed),
+    /// and the part of it met at encounter frequencies |ω_e| within ±`fraction` of
+    /// `centre_rad_s`: `(total, near)`. The force of each component oscillates at its
+    /// |ω_e| (a wave the ship overtakes has the conjugate force, of the same modulus), so
+    /// that `near` is the part that can drive a response resonant at `centre_rad_s`
+    /// linearly; components met below [`MIN_ENCOUNTER_RAD_S`] count in `total` only.
+    ///
+    /// # Errors
+    /// [`HydroError`] from the excitation table.
+    pub fn excitation_variance(
+        &self,
+        sea: &SeaComponents,
+        speed_m_s: f64,
+        mu_rad: f64,
+        centre_rad_s: f64,
+        fraction: f64,
+    ) -> Result<([f64; 6], [f64; 6]), HydroError> {
+        let (mut total, mut near) = ([0.0; 6], [0.0; 6]);
+        for (&omega, &v) in sea.omega_rad_s.iter().zip(&sea.variance_m2) {
+            let force = self.excitation(omega, mu_rad)?;
+            let omega_e = self.encounter_rad_s(omega, speed_m_s, mu_rad).abs();
+            let inside = omega_e >= MIN_ENCOUNTER_RAD_S
+                && (omega_e - centre_rad_s).abs() <= fraction * centre_rad_s;
+            for d in 0..6 {
+                let part = v * force[d].norm_sqr();
+                total[d] += part;
+                if inside {
+                    near[d] += part;
+                }
+            }
+        }
+        Ok((total, near))
+    }
 }
 
 #[cfg(test)]
@@ -461,6 +498,37 @@ mod tests {
         // Above the excitation table no force (as the time domain): no response.
         let r = ship.response(&one(5.5), 0.0, FRAC_PI_2).unwrap();
         assert_eq!(r.variance_of(3), 0.0);
+    }
+
+    /// The force variance of a constant excitation X is X² Σ v_j; the part near a
+    /// frequency holds the components met there: at zero speed ω_e = ω, at 8 m/s in
+    /// following seas ω = 0.6 is met at 0.6 − 0.36·8/9.81 = 0.306 rad/s and ω = 2.0 is
+    /// overtaken at |2 − 32/9.81| = 1.262 rad/s; above the table there is no force.
+    #[test]
+    fn val_excitation_variance_counts_the_components_met_in_the_band() {
+        let x = 2.0e6;
+        let ship = roll_oscillator(2.0e9, 4.0e8, 1.0e7, 3.0e8, x);
+        let sea = SeaComponents {
+            omega_rad_s: vec![0.31, 0.6, 2.0, 5.5],
+            variance_m2: vec![0.1, 0.2, 0.3, 0.4],
+        };
+        let (total, near) = ship
+            .excitation_variance(&sea, 0.0, FRAC_PI_2, 0.33, 0.10)
+            .unwrap();
+        let x2 = x * x;
+        assert!((total[3] - 0.6 * x2).abs() < 1e-9 * x2, "{}", total[3]);
+        assert!((near[3] - 0.1 * x2).abs() < 1e-9 * x2, "{}", near[3]);
+        assert_eq!(total[2], 0.0);
+        let (total, near) = ship
+            .excitation_variance(&sea, 8.0, 0.0, 0.33, 0.10)
+            .unwrap();
+        assert!((total[3] - 0.6 * x2).abs() < 1e-9 * x2);
+        // 0.31 is met at 0.31 − 0.0961·8/9.81 = 0.232 (outside), 0.6 at 0.306 (inside).
+        assert!((near[3] - 0.2 * x2).abs() < 1e-9 * x2, "{}", near[3]);
+        let (_, near) = ship
+            .excitation_variance(&sea, 8.0, 0.0, 1.262, 0.01)
+            .unwrap();
+        assert!((near[3] - 0.3 * x2).abs() < 1e-9 * x2, "{}", near[3]);
     }
 
     /// A realisation's components carry a_j²/2 each: the elevation variance is the sum.
