@@ -112,11 +112,11 @@ def analyse(folder, omega_phi, zeta, execute_s):
     freqs = 2.0 * np.pi * np.fft.rfftfreq(nfft, dt)
     power = np.zeros_like(freqs)
     for a, b in passes((sectors == "stern_quartering") & after):
+        if (b - a) * dt < 20.0:  # a pass lasts about 40 s at 1.5 deg/s of turn
+            continue
         seg = roll[a:b]
         x = np.arange(len(seg))
         seg = seg - np.polyval(np.polyfit(x, seg, 1), x)  # the heel's drift taken out
-        if len(seg) * dt < 20.0:  # a pass lasts about 40 s at 1.5 deg/s of turn
-            continue
         w = np.hanning(len(seg))
         power += np.abs(np.fft.rfft(seg * w, nfft)) ** 2
     band = (freqs > 0.15) & (freqs < 1.5)  # periods 4-42 s

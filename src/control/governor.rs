@@ -102,6 +102,13 @@
 //! seed (5) falls to 16.02 kn at 1200 s, a minute after a wave group at μ ≈ 355°–265°
 //! had pushed the rate down from 231 rpm: the wave-group surge at one-minute scales is
 //! what a 42 s loop cannot remove, and what is left of the ±0.5 kn band.
+//! Over seeds 1–20 (results/seed_turning_circle/README.md) 18 seeds keep their
+//! one-minute means within 16.5 ± 0.5 kn; seed 13 falls to 15.85 kn and seed 10 rises
+//! to 17.12 kn (a wave-group surge in following seas). The faster loop with this
+//! feed-forward (ω_c 0.22 rad/s, `CLOSED_LOOP_RATE` 0.88) kept those two seeds within
+//! 16.33–16.62 kn but not the whole set: over seeds 1–20 it gave 14.99–16.82 kn, its
+//! rate reaching the 237 rpm maximum in the largest rolls (37–40°), with a
+//! wave-frequency rate std of 7.3–8.6 rpm against 6.1–6.7.
 //!
 //! Nothing is allocated in the step (the feed-forward's force model is shared behind
 //! an [`Arc`], set up once per run); the result is a pure function of the states it is
