@@ -18,6 +18,7 @@ mod reference_hydrostatics;
 mod reference_s175;
 mod roll_damping;
 mod seaway;
+mod second_order;
 mod speed_control;
 mod steady_turn;
 mod study;
