@@ -22,9 +22,12 @@
 //!   term of a consistent second-order Froude–Krylov force the model does not have;
 //! - **moving**: the ship given the linear wave-frequency motions of the frequency-domain
 //!   model (`Simulation::linear_seakeeping`, RAOs at μ = 90°, the realisation's
-//!   components), the sectional minus the linear model at that state (the waterline term
-//!   on the relative elevation and the motion × pressure-gradient and rotation terms of
-//!   the model), and the waterline strip estimate on the relative elevation;
+//!   components): the sectional force less its first-order part (calm value, linear
+//!   restoring −C(η − η₀), FK force at rest) — the waterline term on the relative
+//!   elevation and the motion × pressure-gradient and rotation terms as the model has
+//!   them; the waterline strip estimate on the relative elevation; and the diffraction
+//!   force at the moved position and heading less at rest (its second-order part from
+//!   the motion, which the free run has too);
 //! - the roll each would cause: the Hann-windowed record's bins through the linear
 //!   transfer functions of the run (6 DOF, `motion_rao` with A(ω), B(ω) + B_v, C: roll
 //!   from sway, heave and roll forcing), and through the roll-only oscillator
@@ -34,6 +37,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
+use rollrisk::forces::diffraction::DiffractionForce;
 use rollrisk::forces::froude_krylov::WaveForce;
 use rollrisk::forces::froude_krylov::linear::LinearFroudeKrylov;
 use rollrisk::forces::froude_krylov::panel::{PanelFroudeKrylov, PanelOptions};
@@ -305,22 +309,27 @@ fn roll_caused(spec: &(Vec<Vec<Complex64>>, f64), h: &[([Complex64; 3], Complex6
     (six, one)
 }
 
+/// Number of records per seed (see `main`).
+const RECORDS: usize = 10;
+
 /// One seed's figures.
 #[derive(Default, Clone)]
 struct Row {
     /// Band std of the roll moment, MN·m: linear FK, captive non-linear (sectional),
     /// captive non-linear (panel), waterline strip, velocity strip, waterline + velocity,
-    /// moving non-linear (sectional), moving waterline strip on the relative elevation.
-    moment: [f64; 8],
-    /// Band std of the sway force, kN, for the same eight records.
-    sway: [f64; 8],
-    /// Band roll std caused, deg, 6 DOF then roll-only, for the same eight records.
-    roll6: [f64; 8],
-    roll1: [f64; 8],
+    /// moving non-linear (sectional), moving waterline strip on the relative elevation,
+    /// moving diffraction (second-order part), moving sectional + diffraction.
+    moment: [f64; RECORDS],
+    /// Band std of the sway force, kN, for the same records.
+    sway: [f64; RECORDS],
+    /// Band roll std caused, deg, 6 DOF then roll-only, for the same records.
+    roll6: [f64; RECORDS],
+    roll1: [f64; RECORDS],
     /// Mean sway force, kN: captive non-linear sectional, moving non-linear sectional.
     mean_sway_kn: [f64; 2],
-    /// Free run: band roll std and total roll std, deg.
-    free: [f64; 2],
+    /// Free run: band roll std and total roll std, deg; the relative heading μ over the
+    /// record, mean, minimum and maximum, deg.
+    free: [f64; 5],
 }
 
 fn main() -> anyhow::Result<()> {
@@ -366,6 +375,9 @@ fn main() -> anyhow::Result<()> {
         let sect_run = sectional.prepare_waves(waves)?;
         let linear_fk = LinearFroudeKrylov::new(&hull, &sw.model.excitation)?;
         let lin_run = linear_fk.prepare(waves)?;
+        // The diffraction force of the run (the excitation table's diffraction part, at
+        // zero speed), applied at the instantaneous position and heading.
+        let diffraction = DiffractionForce::new(&sw.model.excitation, waves)?;
         let panel = if with_panel {
             let p = PanelFroudeKrylov::new(&hull, PanelOptions::default())?;
             let r = p.prepare_waves(waves)?;
@@ -400,8 +412,9 @@ fn main() -> anyhow::Result<()> {
         };
         // Records: 0 linear FK, 1 captive NL sectional, 2 captive NL panel, 3 waterline
         // strip, 4 velocity strip, 5 waterline + velocity, 6 moving NL sectional,
-        // 7 moving waterline strip; each (Y, Z, K).
-        let mut rec: Vec<Vec<Vec<f64>>> = vec![vec![Vec::new(); 3]; 8];
+        // 7 moving waterline strip, 8 moving diffraction (second-order part), 9 moving
+        // sectional + diffraction; each (Y, Z, K).
+        let mut rec: Vec<Vec<Vec<f64>>> = vec![vec![Vec::new(); 3]; RECORDS];
         for i in 0..n {
             let t = TRANSIENT_S + DT_S * i as f64;
             let c: Vec<Complex64> = (0..waves.len())
@@ -428,8 +441,20 @@ fn main() -> anyhow::Result<()> {
             for (m, e) in moving.eta.iter_mut().zip(eta) {
                 *m += e;
             }
-            let lin_m = dofs(linear_fk.force_in_scaled(&moving, &lin_run, t, 1.0));
+            // The first-order part at the moving state: the calm-water value, the linear
+            // restoring −C(η − η₀) and the FK force at rest (the linear model's FK at the
+            // moved position differs from it at second order, which belongs to the
+            // model's second-order part).
+            let restoring_m = dofs(linear_fk.force_in_scaled(&moving, &lin_run, t, 0.0));
+            let restoring_0 = dofs(linear_fk.force_in_scaled(&rest, &lin_run, t, 0.0));
+            let first_m: [f64; 3] =
+                std::array::from_fn(|d| restoring_m[d] + lin[d] - restoring_0[d]);
             let sect_m = dofs(sectional.force(&moving, &sect_run, t));
+            // The diffraction force's second-order part from the motion: at the moved
+            // position and heading less at rest.
+            let d_m = diffraction.force(moving.eta[0], moving.eta[1], moving.eta[5], t);
+            let d_0 = diffraction.force(rest.eta[0], rest.eta[1], rest.eta[5], t);
+            let diff2 = [d_m[1] - d_0[1], d_m[2] - d_0[2], d_m[3] - d_0[3]];
             // Relative elevation at the side: ζ(Y + η₂) + η₃ ± b φ − x θ (down positive
             // heave and roll starboard down raise the water on the hull).
             let wl_m = waterline_term(&stations, rho_g, &|s, side| {
@@ -449,8 +474,10 @@ fn main() -> anyhow::Result<()> {
                     wl[d],
                     vel[d],
                     wl[d] + vel[d],
-                    sect_m[d] - lin_m[d],
+                    sect_m[d] - first_m[d],
                     wl_m[d],
+                    diff2[d],
+                    sect_m[d] - first_m[d] + diff2[d],
                 ];
                 for (r, v) in rec.iter_mut().zip(values) {
                     r[d].push(v);
@@ -483,12 +510,27 @@ fn main() -> anyhow::Result<()> {
                 .filter(|(k, _)| (BAND_RAD_S.0..=BAND_RAD_S.1).contains(&bin_omega(*k, m)))
                 .map(|(_, x)| spec.1 * x.norm_sqr())
                 .sum();
-            row.free = [band.sqrt().to_degrees(), total.to_degrees()];
+            let mu: Vec<f64> = outcome.recording.heading_rad[from..]
+                .iter()
+                .map(|h| h.unwrap_or(f64::NAN).to_degrees())
+                .collect();
+            let (lo, hi) = mu
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                    (a.min(x), b.max(x))
+                });
+            row.free = [
+                band.sqrt().to_degrees(),
+                total.to_degrees(),
+                mean(&mu),
+                lo,
+                hi,
+            ];
         }
         println!(
             "seed {seed}: band K std MN·m [lin, NL sect, NL panel, wl strip, vel strip, wl+vel, \
-             moving NL sect, moving wl strip] = {:.3?}; band Y std kN {:.1?}; roll caused 6-DOF ° {:.3?}; roll-only ° \
-             {:.3?}; mean sway kN (captive, moving) {:.1?}; free band/total roll std ° {:.3?}; \
+             moving NL sect, moving wl strip, moving diffraction, moving sect + diffraction] = {:.3?}; band Y std kN {:.1?}; roll caused 6-DOF ° {:.3?}; roll-only ° \
+             {:.3?}; mean sway kN (captive, moving) {:.1?}; free band/total roll std °, μ mean/min/max ° {:.3?}; \
              ω_φ {:.3} rad/s",
             row.moment,
             row.sway,
@@ -519,6 +561,8 @@ fn main() -> anyhow::Result<()> {
         "waterline + velocity (consistent incident FK)",
         "moving, sectional − linear",
         "moving, waterline term on ζ_r (strip)",
+        "moving, diffraction force at the moved position − at rest",
+        "moving, sectional + diffraction second-order parts",
     ];
     println!(
         "\n| record | band K std, MN·m | band Y std, kN | roll caused, 6 DOF, ° | roll caused, roll only, ° |\n|---|---|---|---|---|"
@@ -542,9 +586,12 @@ fn main() -> anyhow::Result<()> {
     );
     if with_free {
         println!(
-            "free run (sectional): band roll std {}°, total {}°",
+            "free run (sectional): band roll std {}°, total {}°, μ mean {}°, min {}°, max {}°",
             stat(&|x| x.free[0]),
-            stat(&|x| x.free[1])
+            stat(&|x| x.free[1]),
+            stat(&|x| x.free[2]),
+            stat(&|x| x.free[3]),
+            stat(&|x| x.free[4])
         );
     }
     Ok(())
