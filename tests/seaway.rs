@@ -567,23 +567,12 @@ fn inv_seaway_mass_matrix_keeps_the_roll_period() {
     );
 }
 
-/// The state-space radiation memory against the convolution in the seed case (issue 6):
-/// over the first 500 s (the approach, the execute and one and a half turns, peaks of
-/// 20°) the significant roll amplitude 2σ_φ within 1 % of the convolution's and the two
-/// roll records within 1° of each other at every sample.
-/// Printed, not asserted: the same over the whole 1800 s. The turning ship amplifies
-/// any small difference in its track: measured, the records are 0.02° apart at 200 s,
-/// 0.5° at 500 s, 2.9° at the 29° beam-sea peak at 520 s, and 20° and more after 900 s,
-/// where the whole-run σ differ by 11 % — the separation of two tracks, not a property
-/// of the memory (before the seed's equations of motion the whole-run σ agreed within
-/// 1 %, the bound this test held then).
-#[test]
-fn val_state_space_memory_matches_the_convolution_in_the_seed_case() {
-    let convolution = seed_case();
-    let text = std::fs::read_to_string(crate::common::repo("configs/seed_turning_circle.toml"))
-        .expect("seed case");
+/// The roll records of two runs of `body` (a simulation file without its ship line), the
+/// convolution memory and `memory_model = "state_space"`: (convolution, state space,
+/// the state-space model's number of states).
+fn roll_with_both_memories(body: &str) -> (Vec<f64>, Vec<f64>, usize) {
     let dir = tempfile::tempdir().expect("temp dir");
-    let body: String = text
+    let with_state_space: String = body
         .lines()
         .filter(|l| !l.starts_with("ship ="))
         .map(|l| {
@@ -594,57 +583,67 @@ fn val_state_space_memory_matches_the_convolution_in_the_seed_case() {
             }
         })
         .collect();
-    let p = prepare_inline(dir.path(), &body);
-    let fitted = p
+    let p = prepare_inline(dir.path(), &with_state_space);
+    let states = p
         .seaway
         .as_ref()
         .and_then(|s| s.model.state_space.as_ref())
-        .expect("state-space memory");
-    let states = fitted.n_states();
+        .expect("state-space memory")
+        .n_states();
     let state_space = p.run_to_end();
     assert_eq!(state_space.end, RunEnd::Completed);
+    let plain: String = body
+        .lines()
+        .filter(|l| !l.starts_with("ship ="))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let convolution = &prepare_inline(dir.path(), &plain).run_to_end();
     let roll =
         |o: &Outcome| -> Vec<f64> { o.recording.eta.iter().map(|e| e[3].to_degrees()).collect() };
-    let (a, b) = (roll(convolution), roll(&state_space));
+    (roll(convolution), roll(&state_space), states)
+}
+
+/// Standard deviation about the mean of `r`.
+fn std_about_mean(r: &[f64]) -> f64 {
+    let mean = r.iter().sum::<f64>() / r.len() as f64;
+    (r.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / r.len() as f64).sqrt()
+}
+
+/// The largest pointwise difference of two records.
+fn largest_difference(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+}
+
+/// The state-space radiation memory against the convolution (issue 6), on a straight
+/// course where two runs can be compared sample by sample: the standard run's case
+/// (`configs/bench_standard.toml`: course keeping at 16.5 kn in the seed sea, waves from
+/// 45° off the stern) over 600 s — the significant roll amplitude 2σ_φ within 1 % of the
+/// convolution's and the records within 0.5° of each other at every sample.
+/// Not the seed turning circle any more: a turning ship in steep irregular seas amplifies
+/// any small difference in its track (measured with the seed's equations of motion and
+/// the speed governor: 7° apart before 500 s, 40° later, whole-run σ 5.947° vs 5.402°,
+/// peaks 31.0° vs 24.5°), so there the comparison measures the separation of two tracks,
+/// not the memory; before the seed's equations of motion the seed case's whole-run σ
+/// agreed within 1 %, the bound this test held on it then.
+#[test]
+fn val_state_space_memory_matches_the_convolution() {
+    let text = std::fs::read_to_string(crate::common::repo("configs/bench_standard.toml"))
+        .expect("standard run");
+    let body = text.replace("duration_s = 1800.0", "duration_s = 600.0");
+    assert_ne!(body, text, "the standard run's duration line");
+    let (a, b, states) = roll_with_both_memories(&body);
     assert_eq!(a.len(), b.len());
-    let peak = |r: &[f64]| r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    // Standard deviation about the mean (the steady heel of the turn taken away).
-    let rms = |r: &[f64]| {
-        let mean = r.iter().sum::<f64>() / r.len() as f64;
-        (r.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / r.len() as f64).sqrt()
-    };
-    let t = &convolution.recording.t_s;
-    let early = t.iter().take_while(|&&t| t <= 1200.0).count();
-    let pointwise = |n: usize| {
-        a[..n]
-            .iter()
-            .zip(&b[..n])
-            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
-    };
-    let yaw_end = |o: &Outcome| o.recording.eta.last().expect("samples")[5].to_degrees();
-    let (peak_a, peak_b, rms_a, rms_b) = (peak(&a), peak(&b), rms(&a), rms(&b));
+    let (sa, sb) = (2.0 * std_about_mean(&a), 2.0 * std_about_mean(&b));
+    let worst = largest_difference(&a, &b);
     eprintln!(
-        "seed case, convolution vs state space ({states} states): peak |roll| {peak_a:.3}° vs \
-         {peak_b:.3}°, σ {rms_a:.3}° vs {rms_b:.3}°, max |Δφ| {:.3}° to 1200 s, {:.3}° to \
-         1800 s, heading at the end {:.2}° vs {:.2}°",
-        pointwise(early),
-        pointwise(a.len()),
-        yaw_end(convolution),
-        yaw_end(&state_space)
-    );
-    let close = t.iter().take_while(|&&t| t <= 500.0).count();
-    let (significant_a, significant_b) = (2.0 * rms(&a[..close]), 2.0 * rms(&b[..close]));
-    eprintln!(
-        "to 500 s: 2σ {significant_a:.4}° vs {significant_b:.4}°, max |Δφ| {:.3}°",
-        pointwise(close)
+        "course keeping, convolution vs state space ({states} states): 2σ {sa:.4}° vs {sb:.4}°, \
+         max |Δφ| {worst:.4}°"
     );
     assert!(
-        (significant_b / significant_a - 1.0).abs() < 0.01,
-        "significant roll amplitude to 500 s {significant_a}° vs {significant_b}°"
+        (sb / sa - 1.0).abs() < 0.01,
+        "significant roll amplitude {sa}° vs {sb}°"
     );
-    assert!(
-        pointwise(close) < 1.0,
-        "max |Δφ| to 500 s {}°",
-        pointwise(close)
-    );
+    assert!(worst < 0.5, "max |Δφ| {worst}°");
 }
