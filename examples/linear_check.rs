@@ -84,6 +84,21 @@ fn main() -> anyhow::Result<()> {
             c.speed_m_s,
             outcome.end,
         );
+        println!(
+            "  wave band {:.3}–{:.3} rad/s: roll {:.4}° vs {:.4}° (ratio {:.3}), below it {:.4}°; \
+             v {:.4} vs {:.4} m/s, below it {:.4} m/s; heave {:.4} vs {:.4} m",
+            c.wave_band_rad_s[0],
+            c.wave_band_rad_s[1],
+            c.roll_std_in_wave_band_deg[0],
+            c.roll_std_in_wave_band_deg[1],
+            c.roll_std_in_wave_band_deg[0] / c.roll_std_in_wave_band_deg[1],
+            c.roll_std_below_wave_band_deg,
+            c.sway_velocity_std_in_wave_band_m_s[0],
+            c.sway_velocity_std_in_wave_band_m_s[1],
+            c.sway_velocity_std_below_wave_band_m_s,
+            c.heave_std_in_wave_band_m[0],
+            c.heave_std_in_wave_band_m[1],
+        );
         rows.push(c);
     }
     let stat = |f: &dyn Fn(&rollrisk::simulation::LinearCheck) -> f64| {
@@ -97,13 +112,19 @@ fn main() -> anyhow::Result<()> {
         format!("{mean:.3} [{lo:.3}, {hi:.3}]")
     };
     println!(
-        "mean [range] over {} seeds: roll std {}°, linear {}°, ratio {}, share near ω_φ {} vs linear {}",
+        "mean [range] over {} seeds: roll std {}°, linear {}°, ratio {}, share near ω_φ {} vs linear {}; \
+         wave band: roll ratio {}, below it {}°; v {} vs {} m/s, below it {} m/s",
         rows.len(),
         stat(&|c| c.roll_std_deg),
         stat(&|c| c.linear_roll_std_deg),
         stat(&|c| c.roll_std_deg / c.linear_roll_std_deg),
         stat(&|c| c.roll_share_near_resonance),
         stat(&|c| c.linear_roll_share_near_resonance),
+        stat(&|c| c.roll_std_in_wave_band_deg[0] / c.roll_std_in_wave_band_deg[1]),
+        stat(&|c| c.roll_std_below_wave_band_deg),
+        stat(&|c| c.sway_velocity_std_in_wave_band_m_s[0]),
+        stat(&|c| c.sway_velocity_std_in_wave_band_m_s[1]),
+        stat(&|c| c.sway_velocity_std_below_wave_band_m_s),
     );
     Ok(())
 }

@@ -68,6 +68,47 @@ fn heading_bins(mu_rad: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The variance of `record` (sampled every `dt_s` s, mean removed) at angular
+/// frequencies within [`omega_lo_rad_s`, `omega_hi_rad_s`], rad/s: the sum of its
+/// periodogram P_k = c_k |X_k|²/N² (X_k = Σ_n x_n e^{−2πikn/N}, ω_k = 2πk/(NΔt),
+/// c_k = 2 but 1 at k = N/2) over the bins in the band. Untapered, so that the bands
+/// partition the variance exactly (Parseval: Σ_k P_k = the record's variance) also for
+/// a record whose level changes along it (a ship turning through headings); a taper
+/// would weight the middle of the record. The price is the rectangular window's
+/// leakage (side lobes falling as 1/k²), small at a band edge where the spectrum is
+/// low. 0 for fewer than 2 samples.
+fn band_variance(record: &[f64], dt_s: f64, omega_lo_rad_s: f64, omega_hi_rad_s: f64) -> f64 {
+    use rustfft::num_complex::Complex64;
+    let n = record.len();
+    if n < 2 {
+        return 0.0;
+    }
+    let mean = record.iter().sum::<f64>() / n as f64;
+    let mut buffer: Vec<Complex64> = record
+        .iter()
+        .map(|&x| Complex64::new(x - mean, 0.0))
+        .collect();
+    rustfft::FftPlanner::new()
+        .plan_fft_forward(n)
+        .process(&mut buffer);
+    let resolution = std::f64::consts::TAU / (n as f64 * dt_s);
+    let scale = 1.0 / (n as f64 * n as f64);
+    buffer
+        .iter()
+        .enumerate()
+        .take(n / 2 + 1)
+        .skip(1)
+        .filter(|(k, _)| {
+            let omega = *k as f64 * resolution;
+            omega >= omega_lo_rad_s && omega <= omega_hi_rad_s
+        })
+        .map(|(k, x)| {
+            let fold = if 2 * k == n { 1.0 } else { 2.0 };
+            fold * scale * x.norm_sqr()
+        })
+        .sum()
+}
+
 /// A run's roll compared with its frequency-domain linear estimate
 /// ([`Simulation::linear_check`]). Angles in degrees, shares as fractions.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -96,6 +137,25 @@ pub struct LinearCheck {
     pub heading_deg: [f64; 3],
     /// Mean speed through the water over the record, m/s.
     pub speed_m_s: f64,
+    /// The wave-frequency band, rad/s: the lowest and highest encounter frequency |ω_e|
+    /// at which the realisation's components are met over the recorded headings (at
+    /// zero speed the components' own frequencies). A linear model responds only
+    /// there; what the time domain has outside it (a slowly varying heel, roll at ω_φ
+    /// from difference-frequency moments, the drift) is not linear in the amplitude.
+    pub wave_band_rad_s: [f64; 2],
+    /// Roll std within the wave-frequency band, deg: the time domain's (untapered
+    /// periodogram, exact partition of the variance) and the linear estimate's.
+    pub roll_std_in_wave_band_deg: [f64; 2],
+    /// Roll std of the time domain below the wave-frequency band, deg (the linear
+    /// estimate has none there).
+    pub roll_std_below_wave_band_deg: f64,
+    /// Sway velocity std within the wave-frequency band, m/s: time domain, linear.
+    pub sway_velocity_std_in_wave_band_m_s: [f64; 2],
+    /// Sway velocity std of the time domain below the wave-frequency band, m/s (the
+    /// drift of the free ship, which has no sway restoring).
+    pub sway_velocity_std_below_wave_band_m_s: f64,
+    /// Heave std within the wave-frequency band, m: time domain, linear.
+    pub heave_std_in_wave_band_m: [f64; 2],
 }
 
 impl Simulation {
@@ -171,8 +231,8 @@ impl Simulation {
         // heading bin weighted by the time spent in it (quasi-static in μ, the free ship
         // at zero speed turns slowly).
         let bins = heading_bins(&mu);
-        let solve = |sea: &SeaComponents| -> Result<[f64; 5], SimulationError> {
-            let mut acc = [0.0; 5];
+        let solve = |sea: &SeaComponents| -> Result<[f64; 7], SimulationError> {
+            let mut acc = [0.0, 0.0, 0.0, 0.0, 0.0, f64::INFINITY, 0.0];
             for &(mu_bin, weight) in &bins {
                 let r = linear
                     .response(sea, u, mu_bin)
@@ -189,6 +249,10 @@ impl Simulation {
                 acc[2] += weight * r.wave_share_near(omega_roll, band_fraction);
                 acc[3] += weight * sway_velocity;
                 acc[4] += weight * r.variance_of(2);
+                for &w in &r.encounter_rad_s {
+                    acc[5] = acc[5].min(w);
+                    acc[6] = acc[6].max(w);
+                }
             }
             Ok(acc)
         };
@@ -212,6 +276,8 @@ impl Simulation {
             (1.0 + band_fraction) * omega_roll,
         )
         .unwrap_or(f64::NAN);
+        let band = [own[5], own[6]];
+        let part = |x: &[f64], lo: f64, hi: f64| band_variance(x, dt, lo, hi);
         Ok(LinearCheck {
             roll_std_deg: std(&roll).to_degrees(),
             linear_roll_std_deg: own[0].sqrt().to_degrees(),
@@ -224,6 +290,73 @@ impl Simulation {
             roll_frequency_rad_s: omega_roll,
             heading_deg: [mu_mean.to_degrees(), mu_lo.to_degrees(), mu_hi.to_degrees()],
             speed_m_s: speed_mean,
+            wave_band_rad_s: band,
+            roll_std_in_wave_band_deg: [
+                part(&roll, band[0], band[1]).sqrt().to_degrees(),
+                own[0].sqrt().to_degrees(),
+            ],
+            roll_std_below_wave_band_deg: part(&roll, 0.0, band[0]).sqrt().to_degrees(),
+            sway_velocity_std_in_wave_band_m_s: [
+                part(&sway_velocity, band[0], band[1]).sqrt(),
+                own[3].sqrt(),
+            ],
+            sway_velocity_std_below_wave_band_m_s: part(&sway_velocity, 0.0, band[0]).sqrt(),
+            heave_std_in_wave_band_m: [part(&heave, band[0], band[1]).sqrt(), own[4].sqrt()],
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::band_variance;
+
+    /// Two sines on periodogram bins, amplitudes 1 and 2 at 0.3 and 0.9 rad/s: the
+    /// bands hold a²/2 = 0.5 and 2.0, and the bands together the record's variance
+    /// (Parseval).
+    #[test]
+    fn val_band_variance_partitions_the_variance() {
+        let (dt, n) = (0.5, 4000);
+        let bin = std::f64::consts::TAU / (f64::from(n) * dt);
+        let (w1, w2) = ((0.3 / bin).round() * bin, (0.9 / bin).round() * bin);
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                let t = f64::from(i) * dt;
+                (w1 * t).sin() + 2.0 * (w2 * t + 1.0).cos() + 5.0
+            })
+            .collect();
+        let low = band_variance(&x, dt, 0.0, 0.6);
+        let high = band_variance(&x, dt, 0.6, 10.0);
+        assert!((low - 0.5).abs() < 1e-9, "{low}");
+        assert!((high - 2.0).abs() < 1e-9, "{high}");
+        let m = x.iter().sum::<f64>() / x.len() as f64;
+        let var = x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / x.len() as f64;
+        assert!(
+            (low + high - var).abs() < 1e-9 * var,
+            "{} vs {var}",
+            low + high
+        );
+    }
+
+    /// A record whose wave-frequency level changes along it (amplitude 3 in the first
+    /// fifth, 1 after, at 0.9 rad/s) over a steady sine of amplitude 1 at 0.3 rad/s: the
+    /// wave band holds the time average (0.2 · 9 + 0.8 · 1)/2 = 1.3 and the band below
+    /// it 0.5, within the leakage of the step (1.295 and 0.504). The share of a
+    /// Hann-tapered periodogram, which weights the middle of the record, times the
+    /// variance 1.80 would give the wave band 0.95 instead.
+    #[test]
+    fn val_band_variance_of_a_record_whose_level_changes() {
+        let (dt, n) = (0.5, 4000);
+        let x: Vec<f64> = (0..n)
+            .map(|i| {
+                let t = f64::from(i) * dt;
+                let a = if i < n / 5 { 3.0 } else { 1.0 };
+                (0.3 * t).sin() + a * (0.9 * t).sin()
+            })
+            .collect();
+        let wave = band_variance(&x, dt, 0.6, 1.5);
+        let below = band_variance(&x, dt, 0.0, 0.6);
+        assert!((wave - 1.3).abs() < 0.02 * 1.3, "{wave}");
+        assert!((below - 0.5).abs() < 0.02 * 0.5, "{below}");
+        assert_eq!(band_variance(&x[..1], dt, 0.0, 1.0), 0.0);
     }
 }
