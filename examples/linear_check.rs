@@ -86,7 +86,8 @@ fn main() -> anyhow::Result<()> {
         );
         println!(
             "  wave band {:.3}–{:.3} rad/s: roll {:.4}° vs {:.4}° (ratio {:.3}), below it {:.4}°; \
-             v {:.4} vs {:.4} m/s, below it {:.4} m/s; heave {:.4} vs {:.4} m",
+             v {:.4} vs {:.4} m/s, below it {:.4} m/s; heave {:.4} vs {:.4} m; \
+             near ω_φ untapered {:.1} %",
             c.wave_band_rad_s[0],
             c.wave_band_rad_s[1],
             c.roll_std_in_wave_band_deg[0],
@@ -98,6 +99,7 @@ fn main() -> anyhow::Result<()> {
             c.sway_velocity_std_below_wave_band_m_s,
             c.heave_std_in_wave_band_m[0],
             c.heave_std_in_wave_band_m[1],
+            100.0 * c.roll_share_near_resonance_untapered,
         );
         rows.push(c);
     }
@@ -113,7 +115,8 @@ fn main() -> anyhow::Result<()> {
     };
     println!(
         "mean [range] over {} seeds: roll std {}°, linear {}°, ratio {}, share near ω_φ {} vs linear {}; \
-         wave band: roll ratio {}, below it {}°; v {} vs {} m/s, below it {} m/s",
+         wave band: roll ratio {}, below it {}°; v {} vs {} m/s, below it {} m/s, \
+         share near ω_φ untapered {}",
         rows.len(),
         stat(&|c| c.roll_std_deg),
         stat(&|c| c.linear_roll_std_deg),
@@ -125,6 +128,7 @@ fn main() -> anyhow::Result<()> {
         stat(&|c| c.sway_velocity_std_in_wave_band_m_s[0]),
         stat(&|c| c.sway_velocity_std_in_wave_band_m_s[1]),
         stat(&|c| c.sway_velocity_std_below_wave_band_m_s),
+        stat(&|c| c.roll_share_near_resonance_untapered),
     );
     Ok(())
 }

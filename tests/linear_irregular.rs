@@ -107,7 +107,8 @@ fn check(case: &Case) -> LinearCheck {
     eprintln!(
         "{} {:4.1} kn μ {:3.0}° Hs {:.1} T1 {:4.1} seed {}: roll std {:.3}° vs linear {:.3}° \
          (×{:.3}; spectrum {:.3}°), wave band {:.3}° vs {:.3}° (×{:.3}), below it {:.3}°, \
-         near ω_φ {:.1} % vs {:.1} % (waves {:.2} %), μ {:.1}° [{:.1}, {:.1}]",
+         near ω_φ {:.1} % (untapered {:.1} %) vs {:.1} % (waves {:.2} %), \
+         μ {:.1}° [{:.1}, {:.1}]",
         case.froude_krylov,
         case.speed_kn,
         case.mu_deg,
@@ -123,6 +124,7 @@ fn check(case: &Case) -> LinearCheck {
         c.roll_std_in_wave_band_deg[0] / c.roll_std_in_wave_band_deg[1],
         c.roll_std_below_wave_band_deg,
         100.0 * c.roll_share_near_resonance,
+        100.0 * c.roll_share_near_resonance_untapered,
         100.0 * c.linear_roll_share_near_resonance,
         100.0 * c.wave_share_near_resonance,
         c.heading_deg[0],
@@ -155,7 +157,12 @@ fn check_all(cases: &[Case]) -> Vec<LinearCheck> {
 /// periodogram's resolution: the Hann main lobe ±2 bins (±4π/T = ±0.0063 rad/s at
 /// 2000 s) against a band of ±0.033 rad/s leaks at most about a fifth of what lies
 /// within 0.0063 rad/s of either edge, and the record's scatter adds its own; an
-/// absolute 0.1 is the bound used.
+/// absolute 0.1 is the bound used. It holds for the Hann share and for the untapered
+/// one ([`LinearCheck::roll_share_near_resonance_untapered`]; its side lobes fall as
+/// 1/k², ≈ 10⁻³ of a line 10 bins outside the band): the taper weights the middle of
+/// the record, and a free ship turning out of beam seas rolls at ω_φ at its start
+/// (Hs 4.8 m beam: untapered 9.5, 2.9, 9.7 % against the Hann 0.6, 1.2, 0.8 %), so
+/// only the untapered share sees all of it.
 const SHARE_TOLERANCE: f64 = 0.10;
 
 /// Largest significant wave height, m, at which the total roll std (all frequencies)
@@ -180,12 +187,17 @@ fn assert_linear(cases: &[Case], results: &[LinearCheck]) {
         if case.hs_m <= TOTAL_STD_MAX_HS_M && (ratio - 1.0).abs() > TOLERANCE {
             failures.push(format!("{case:?}: roll std ratio {ratio:.3}"));
         }
-        let d = c.roll_share_near_resonance - c.linear_roll_share_near_resonance;
-        if d.abs() > SHARE_TOLERANCE {
-            failures.push(format!(
-                "{case:?}: share near ω_φ {:.3} vs linear {:.3}",
-                c.roll_share_near_resonance, c.linear_roll_share_near_resonance
-            ));
+        for (name, share) in [
+            ("tapered", c.roll_share_near_resonance),
+            ("untapered", c.roll_share_near_resonance_untapered),
+        ] {
+            let d = share - c.linear_roll_share_near_resonance;
+            if d.abs() > SHARE_TOLERANCE {
+                failures.push(format!(
+                    "{case:?}: share near ω_φ ({name}) {share:.3} vs linear {:.3}",
+                    c.linear_roll_share_near_resonance
+                ));
+            }
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));

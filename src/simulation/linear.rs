@@ -123,6 +123,11 @@ pub struct LinearCheck {
     /// Share of the time-domain roll variance within ±`band` of ω_φ (periodogram,
     /// [`crate::stats::spectral::band_variance_share`]).
     pub roll_share_near_resonance: f64,
+    /// The same share from the untapered periodogram (the exact partition of the
+    /// variance, `band_variance`): every part of the record weighted alike, where the
+    /// Hann taper of `roll_share_near_resonance` weights its middle (a turning ship's
+    /// resonant roll at the start of the record counts here in full).
+    pub roll_share_near_resonance_untapered: f64,
     /// The same share of the linear estimate for the realisation.
     pub linear_roll_share_near_resonance: f64,
     /// Share of the realisation's elevation variance met within ±`band` of ω_φ.
@@ -283,6 +288,18 @@ impl Simulation {
             linear_roll_std_deg: own[0].sqrt().to_degrees(),
             linear_roll_std_mean_deg: mean[0].sqrt().to_degrees(),
             roll_share_near_resonance: share,
+            roll_share_near_resonance_untapered: {
+                let total = part(&roll, 0.0, f64::INFINITY);
+                if total > 0.0 {
+                    part(
+                        &roll,
+                        (1.0 - band_fraction) * omega_roll,
+                        (1.0 + band_fraction) * omega_roll,
+                    ) / total
+                } else {
+                    f64::NAN
+                }
+            },
             linear_roll_share_near_resonance: if own[0] > 0.0 { own[1] / own[0] } else { 0.0 },
             wave_share_near_resonance: own[2],
             sway_velocity_std_m_s: [std(&sway_velocity), own[3].sqrt()],
