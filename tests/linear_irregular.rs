@@ -22,14 +22,14 @@
 //! speed 0.58–5.64 rad/s): linear theory puts every bit of its response there and
 //! nothing below it. The free, drifting and turning ship of the time domain also rolls
 //! below the band: a slowly varying heel while it drifts and turns (< 0.05 rad/s) and
-//! roll at ω_φ from difference-frequency moments of its second-order terms (the linear
-//! wave forces applied at the moving position and heading, the Coriolis terms); in the
-//! Hs 4.8 m beam case that is 0.08–0.11° of a 0.19–0.24° roll std (13–24 % of the
+//! roll at ω_φ while it turns out of beam seas (a difference-frequency moment of its
+//! second-order terms; which of them was not measured); in the
+//! Hs 4.8 m beam case that is 0.08–0.11° of a 0.19–0.24° roll std (12–25 % of the
 //! variance), which alone takes the total std 11–18 % above linear theory while the
 //! wave-frequency band is within −4 … +5 % (docs/linear-check.md, "The Hs 4.8 m beam
 //! case"). That part is not linear in the amplitude and not in the frequency-domain
 //! model, so it is left out of the comparison with the linear model, not ignored: the
-//! total std is still held to the same 15 % at Hs 1 m, where it is 4–5 % of the
+//! total std is still held to the same 15 % at Hs 1 m, where it is 4–6 % of the
 //! variance, and the share of the roll variance near ω_φ to the linear share (below).
 //!
 //! How close a finite record can come: the record's variance of a sum of fixed-amplitude
@@ -167,7 +167,7 @@ const SHARE_TOLERANCE: f64 = 0.10;
 
 /// Largest significant wave height, m, at which the total roll std (all frequencies)
 /// is held to linear theory too: at Hs 1 m the time domain's roll below the wave band
-/// is 4–5 % of its variance, at Hs 4.8 m 13–24 % (module docs).
+/// is 4–6 % of its variance, at Hs 4.8 m 12–25 % (module docs).
 const TOTAL_STD_MAX_HS_M: f64 = 1.0;
 
 /// Assert the per-seed ratios and shares of `results` for `cases`: the roll std in the
