@@ -191,7 +191,7 @@ def main():
         zeta = next(z["zeta"] for z in s["roll_damping"]["zeta_eq"] if z["amplitude_deg"] == 10.0)
         execute = float(EXECUTE_S.get(config, 120.0))
         rows.append((seed, analyse(folder, omega_phi, zeta, execute)))
-    head = ["seed", "speed 1-min means, kn"] + [f"max |φ| {n.replace('_', ' ')}, °" for n in SECTORS]
+    head = ["seed", "speed 1-min means, kn"] + [f"max \\|φ\\| {n.replace('_', ' ')}, °" for n in SECTORS]
     head += ["largest in", "peak at μ", "μ one T_d before", "SQ roll spectral peak, s",
              "SQ up-crossing period, s", "SQ pass, s", "SQ encounter peak, s", "SQ share near ω_φ", "beam share near ω_φ"]
     print("| " + " | ".join(head) + " |")
@@ -221,7 +221,7 @@ def main():
               fmt_range([100 * r["beam_share"] for r in rs], 0) + " %"]
     print("| " + " | ".join(cells) + " |")
     print()
-    print("| sector | side (μ) | share of wave variance met within ±10 % of ω_φ | max |φ|, ° "
+    print("| sector | side (μ) | share of wave variance met within ±10 % of ω_φ | max \\|φ\\|, ° "
           "| resonant roll envelope (0.2–0.45 rad/s), ° | its growth d ln A/dt, 1/s "
           "| wave-frequency roll envelope (0.5–1.5 rad/s), ° |")
     print("|---|---|---|---|---|---|---|")
