@@ -35,7 +35,7 @@
 //!
 //! ## References
 //! - J. Matusiak, C. Stigler, "Ship motion in irregular waves during a turning circle
-//!   manoeuvre", equations (5)–(7) (the seed paper, ../shared/reference).
+//!   manoeuvre", equations (5)–(7) (the seed paper; quoted in docs/CONVENTIONS.md § Equations of motion).
 //! - T. I. Fossen, *Handbook of Marine Craft Hydrodynamics and Motion Control*, Wiley 2011.
 
 use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
